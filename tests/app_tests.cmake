@@ -129,6 +129,9 @@ rc_app_refused(io.duplicate_name io 1 duplicate_name.prm ""
 rc_app_refused(io.fracture_energy_too_small io 1 fracture_energy_too_small.prm ""
                [[entry 'Material concrete/Fracture energy mode I': concrete joint: mode-I fracture energy G_f = 0\.5 J/m\^2 does not exceed the energy of the pre-peak branch]])
 set_tests_properties(app.io.fracture_energy_too_small PROPERTIES LABELS "io;fracture")
+rc_app_refused(io.interlock_without_aggregate_size io 1 interlock_without_aggregate_size.prm ""
+               [[entry 'Material concrete/Aggregate size': must be positive when 'Aggregate interlock' is true]])
+set_tests_properties(app.io.interlock_without_aggregate_size PROPERTIES LABELS "io;fracture")
 rc_app_refused(io.bar_outside io 1 bar_outside.prm ""
                [[entry 'Bar main/Start point, End point': rebar 'main' leaves the concrete at \(0\.2, 0\.03\)]])
 set_tests_properties(app.io.bar_outside PROPERTIES LABELS "io;rebar")

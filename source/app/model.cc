@@ -1,6 +1,7 @@
 #include <rc_fdem/app/build_contact.h>
 #include <rc_fdem/app/build_reinforcement.h>
 #include <rc_fdem/app/model.h>
+#include <rc_fdem/joints/aggregate_interlock_pass.h>
 #include <rc_fdem/base/input_error.h>
 
 #include <deal.II/base/function_parser.h>
@@ -211,6 +212,31 @@ namespace rc_fdem::app
         }
     }
 
+    /** The interlock pass, if any fracturing material asks for it; after the groups exist. */
+    void
+    add_interlock_pass(const Scene &scene, Model &model)
+    {
+      joints::AggregateInterlockSetup setup;
+      bool                            any = false;
+      for (unsigned int m = 0; m < scene.materials.size(); ++m)
+        if (scene.fracture[m].enabled)
+          {
+            const auto &f = scene.fracture[m];
+            setup.enabled.push_back(f.aggregate_interlock);
+            setup.parameters.push_back(
+              f.aggregate_interlock ?
+                joints::make_aggregate_interlock_parameters(f.compressive_strength, f.aggregate_size) :
+                joints::AggregateInterlockParameters{});
+            any = any || f.aggregate_interlock;
+          }
+      if (!any)
+        return;
+      setup.fracture_groups   = model.fracture_groups.data();
+      setup.n_fracture_groups = model.fracture_groups.size();
+      setup.n_triangles       = model.mesh.n_triangles;
+      model.force_passes.push_back(std::make_unique<joints::AggregateInterlockPass>(std::move(setup)));
+    }
+
     void
     apply_initial_velocities(const Scene &scene, Model &model)
     {
@@ -276,6 +302,7 @@ namespace rc_fdem::app
     build_fracture_groups(scene, model);
     if (contact)
       add_contact_pass(std::move(*contact), model);
+    add_interlock_pass(scene, model);
     if (!model.force_passes.empty())
       model.loads.resize(model.mesh.n_nodes());
     return model;

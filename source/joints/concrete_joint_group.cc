@@ -57,7 +57,7 @@ namespace rc_fdem::joints
             g.broken.push_back({g.mesh_joint[j], a0, a1, b0, b1, time, step,
                                 0.25 * (state.x[a0] + state.x[a1] + state.x[b0] + state.x[b1]),
                                 0.25 * (state.y[a0] + state.y[a1] + state.y[b0] + state.y[b1]),
-                                joint_damage_mode(p0.law, p1.law)});
+                                joint_damage_mode(p0.law, p1.law), J.area[j], J.element_size[j]});
             for (const unsigned int s : {J.slot_a0[j], J.slot_a1[j], J.slot_b0[j], J.slot_b1[j]})
               slots.fx[s] = 0.0, slots.fy[s] = 0.0;
             continue;

@@ -41,7 +41,8 @@ namespace rc_fdem::material
                       "rate (paper eqs. 6-7, Malvar and Ross). false: factor 1, no rate "
                       "computed.");
     prm.declare_entry("Compressive strength", "30e6", Double(0.0),
-                      "Static compressive strength f'c of the dynamic increase factor [Pa].");
+                      "Static compressive strength f'c of the dynamic increase factor and of "
+                      "aggregate interlock [Pa].");
     prm.declare_entry("Maximum strength factor", "2", Double(1.0),
                       "Largest dynamic increase factor applied [-].");
     prm.declare_entry("Maximum strength factor change per step", "1e-3", Double(0.0),
@@ -50,6 +51,15 @@ namespace rc_fdem::material
     prm.declare_entry("Maximum strain rate", "160", Double(0.0),
                       "Strain rates above this count as this in the dynamic increase "
                       "factor [1/s].");
+    prm.declare_entry("Aggregate interlock", "false", Bool(),
+                      "Broken joints keep carrying shear by aggregate interlock, up to the "
+                      "crack-shear stress of the Modified Compression Field Theory, "
+                      "0.18 sqrt(f'c) / (0.31 + 24 w / (a + 16)) (MPa, mm), tapered to zero "
+                      "at an opening w of one aggregate size (doc/theory/concrete_joint.md). "
+                      "Not in the paper. false: a broken joint carries nothing; its faces "
+                      "meet only through contact.");
+    prm.declare_entry("Aggregate size", "0.01", Double(0.0),
+                      "Largest aggregate a of aggregate interlock [m].");
   }
 
   void
@@ -71,11 +81,19 @@ namespace rc_fdem::material
     max_strength_factor     = prm.get_double("Maximum strength factor");
     max_factor_change       = prm.get_double("Maximum strength factor change per step");
     max_strain_rate         = prm.get_double("Maximum strain rate");
+    aggregate_interlock     = prm.get_bool("Aggregate interlock");
+    aggregate_size          = prm.get_double("Aggregate size");
     if (!enabled)
       return;
     if (cyclic && !(reload_stiffness_ratio > 0.0))
       throw InputError(file, section + "/Reload stiffness ratio", "must be positive");
     if (!strain_rate_effect)
       max_strength_factor = 1.0;
+    if (aggregate_interlock && !(aggregate_size > 0.0))
+      throw InputError(file, section + "/Aggregate size",
+                       "must be positive when 'Aggregate interlock' is true");
+    if (aggregate_interlock && !(compressive_strength > 0.0))
+      throw InputError(file, section + "/Compressive strength",
+                       "must be positive when 'Aggregate interlock' is true");
   }
 } // namespace rc_fdem::material

@@ -1,5 +1,5 @@
 #pragma once
-// Shared by rebar_beam_test.cc and rebar_beam_flexure_test.cc: a Toronto beam
+// Shared by rebar_beam_test.cc, rebar_beam_flexure_test.cc and rebar_beam_paper_model_test.cc: a Toronto beam
 // (tests/scenes/saatci_static) loaded slowly at midspan, and the figures compared with
 // the hand section analysis of doc/verification_rebar.md section 3.
 #include <rc_fdem/app/model.h>
@@ -30,6 +30,7 @@ namespace rc_fdem::test_support
   {
     double cracking = -1.0, crack_x = 0.0, crack_y = 0.0, yield = -1.0, capacity = 0.0;
     double capacity_deflection = 0.0, strain_at_capacity = 0.0, worst_residual = 0.0;
+    double final_load = 0.0, final_deflection = 0.0, final_strain = 0.0; // over the last 5 ms
   };
 
   /// Runs the scene with every pass the application would build (bars, contact).
@@ -98,6 +99,13 @@ namespace rc_fdem::test_support
           r.capacity = part[window / 2], r.capacity_deflection = deflection[i + window / 2],
           r.strain_at_capacity = *std::max_element(bottom_strain.begin(), bottom_strain.begin() + i + window);
       }
+    {
+      std::vector<double> last(force.end() - window, force.end());
+      std::nth_element(last.begin(), last.begin() + window / 2, last.end());
+      r.final_load       = last[window / 2];
+      r.final_deflection = deflection.back();
+      r.final_strain     = *std::max_element(bottom_strain.end() - window, bottom_strain.end());
+    }
     std::printf("beam %s: cracking %.4e N at (%.3f, %.3f), hand %.4e N (%+.2f %%)\n", scene_name.c_str(),
                 r.cracking, r.crack_x, r.crack_y, hand.cracking, 100.0 * (r.cracking / hand.cracking - 1.0));
     if (r.yield > 0.0)
@@ -111,6 +119,10 @@ namespace rc_fdem::test_support
                 "residual %.3e\n",
                 scene_name.c_str(), r.capacity, 1e3 * r.capacity_deflection, hand.capacity,
                 100.0 * (r.capacity / hand.capacity - 1.0), r.worst_residual);
+    std::printf("beam %s: at the end, %.2f mm: load %.4e N (%.3f of the capacity), bottom bars "
+                "%.3f eps_y at a crack\n",
+                scene_name.c_str(), 1e3 * r.final_deflection, r.final_load, r.final_load / r.capacity,
+                r.final_strain / yield_strain);
     return r;
   }
   /// What every beam case asserts: the first crack flexural (middle third, bottom),
@@ -123,6 +135,17 @@ namespace rc_fdem::test_support
     EXPECT_LT(r.crack_y, 0.1);
     EXPECT_NEAR(r.capacity / hand.capacity, 1.0, 0.15);
     EXPECT_LT(r.worst_residual, 0.01);
+  }
+
+  /// A flexural failure: the bottom bars yield within 15 % of the hand analysis and the beam
+  /// keeps its load while they strain past yield (a shear failure drops it).
+  inline void
+  expect_flexural_yield(const BeamResult &r, const HandAnalysis &hand)
+  {
+    ASSERT_GT(r.yield, 0.0) << "the bottom bars do not yield";
+    EXPECT_NEAR(r.yield / hand.yield, 1.0, 0.15);
+    EXPECT_GT(r.final_strain, 3.0 * yield_strain);
+    EXPECT_GT(r.final_load, 0.95 * r.capacity);
   }
 } // namespace rc_fdem::test_support
 

@@ -32,6 +32,7 @@ namespace rc_fdem::joints
     unsigned long   step;
     double          x, y;                // midpoint of the joint when it broke, m
     JointDamageMode mode;
+    double          area, element_size;  // of the joint: m^2 (edge x thickness), m
   };
 
   struct ConcreteJointGroup;

@@ -29,6 +29,8 @@ namespace rc_fdem::material
     double max_strength_factor     = 2.0;    // largest DIF applied, -
     double max_factor_change       = 1e-3;   // largest change of a point's DIF per step, -
     double max_strain_rate         = 160.0;  // strain rates above count as this, 1/s
+    bool   aggregate_interlock     = false;  // shear across broken joints (not in the paper)
+    double aggregate_size          = 0.01;   // largest aggregate a, m
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);
