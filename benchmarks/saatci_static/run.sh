@@ -4,18 +4,20 @@
 # compares cracking, yield and capacity with the hand section analysis
 # (doc/verification_rebar.md).
 # usage: benchmarks/saatci_static/run.sh [SPECIMEN=SS2a] [ELEMENT_SIZE=0.035] [STIRRUP_C_PL=0.047]
-#        [END_TIME=0.23] [rc_fdem=build/rc_fdem]
-# (loading at 0.1 m/s: END_TIME 0.23 s is 23 mm of midspan deflection)
+#        [END_TIME=0.23] [AGGREGATE_SIZE=0.01] [rc_fdem=build/rc_fdem]
+# (loading at 0.1 m/s: END_TIME 0.23 s is 23 mm of midspan deflection; AGGREGATE_SIZE 0: no
+# aggregate interlock, the paper's model)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 specimen="${1:-SS2a}"
 h="${2:-0.035}"
 c_pl="${3:-0.047}"
 end_time="${4:-0.23}"
-exe="$(realpath "${5:-$here/../../build/rc_fdem}")"
-work="$here/work-$specimen-h$h-c$c_pl"
+aggregate="${5:-0.01}"
+exe="$(realpath "${6:-$here/../../build/rc_fdem}")"
+work="$here/work-$specimen-h$h-c$c_pl-a$aggregate"
 mkdir -p "$work"
-python3 "$here/make_scene.py" "$specimen" "$h" "$end_time" 0.1 "$work/out" "saatci_static_${specimen}_h$h" "$c_pl" |
+python3 "$here/make_scene.py" "$specimen" "$h" "$end_time" 0.1 "$work/out" "saatci_static_${specimen}_h$h" "$c_pl" "$aggregate" |
   sed "s/set History interval = .*/set History interval = 2e-4/" > "$work/scene.prm"
 (cd "$work" && rm -rf out && "$exe" --threads 2 scene.prm | tee run.log)
 python3 "$here/hand_analysis.py" "$specimen" > "$work/hand.txt"
