@@ -31,12 +31,43 @@ namespace rc_fdem::test_support
     double cracking = -1.0, crack_x = 0.0, crack_y = 0.0, yield = -1.0, capacity = 0.0;
     double capacity_deflection = 0.0, strain_at_capacity = 0.0, worst_residual = 0.0;
     double final_load = 0.0, final_deflection = 0.0, final_strain = 0.0; // over the last 5 ms
+    double plate_load_at_capacity = 0.0; // the load itself (2 x the plate reaction) there
+    // every load above is the largest bending moment as a midspan point load, 4 M / L
   };
+
+  /// The largest bending moment of the half beam as a midspan point load P = 4 M / L, from
+  /// statics: support reaction R = the sum of the plate nodes' loads f_i at x_i (support at
+  /// x = 0), M(x) = R x - sum over x_i < x of f_i (x - x_i), largest at a loaded node. The
+  /// load plate is held flat, so its load is not uniform: its middle holds the beam back and
+  /// the largest moment is near the plate's edge, about 10 % below P L / 4.
+  inline double
+  largest_moment_as_point_load(const app::Model &m, const loading::Constraint &plate)
+  {
+    std::vector<std::pair<double, double>> loads; // (x, f) per node, f downwards on the beam
+    for (const unsigned int i : plate.nodes)
+      loads.emplace_back(m.mesh.reference_x[i], m.state.fy[i]);
+    std::sort(loads.begin(), loads.end());
+    double reaction = 0.0;
+    for (const auto &l : loads)
+      reaction += l.second;
+    double largest = 0.0, left_force = 0.0, left_moment = 0.0; // sums of f_i and f_i x_i left of x
+    for (const auto &[x, f] : loads)
+      {
+        largest = std::max(largest, reaction * x - (left_force * x - left_moment));
+        left_force += f, left_moment += f * x;
+      }
+    return 4.0 * largest / 3.0; // L = 3 m
+  }
 
   /// Runs the scene with every pass the application would build (bars, contact).
   inline BeamResult
-  load_beam(const std::string &scene_name, const HandAnalysis &hand)
+  load_beam(const std::string &scene_name, HandAnalysis hand)
   {
+    // RC_FDEM_BEAM_HAND="P_cr P_y P_n" [N]: another specimen's hand analysis (benchmarks)
+    if (const char *other_hand = std::getenv("RC_FDEM_BEAM_HAND"))
+      {
+        EXPECT_EQ(std::sscanf(other_hand, "%lf %lf %lf", &hand.cracking, &hand.yield, &hand.capacity), 3);
+      }
     const auto scene_file = std::filesystem::path(__FILE__).parent_path().parent_path() / "scenes" /
                             "saatci_static" / scene_name;
     // RC_FDEM_BEAM_SCENE: another scene of the same beam (experiments, benchmarks)
@@ -51,7 +82,7 @@ namespace rc_fdem::test_support
     const auto &B    = m.rebar->bar_joints;
 
     BeamResult r;
-    std::vector<double> time, force, deflection, bottom_strain;
+    std::vector<double> time, force, moment_load, deflection, bottom_strain;
     energy::EnergyLedger ledger;
     while (solver.time() < scene.time.end_time)
       {
@@ -60,7 +91,10 @@ namespace rc_fdem::test_support
         double rx, ry;
         load.reaction(m.state, rx, ry);
         time.push_back(ledger.time);
-        force.push_back(-2.0 * ry); // the half model carries half the load
+        // the half model carries half the load; as a midspan point load with the same
+        // largest bending moment, which is what the hand section analysis gives
+        force.push_back(-2.0 * ry);
+        moment_load.push_back(largest_moment_as_point_load(m, load));
         deflection.push_back(-m.probes.at(1).value(m.mesh, m.state, m.constraints));
         // cracking: the first concrete joint that softens
         if (r.cracking < 0.0)
@@ -69,7 +103,7 @@ namespace rc_fdem::test_support
             for (unsigned int j = 0; j < g.joints.n_joints && r.cracking < 0.0; ++j)
               if (g.points[2 * j].law.damage > 0.0 || g.points[2 * j + 1].law.damage > 0.0)
                 {
-                  r.cracking = force.back();
+                  r.cracking = moment_load.back();
                   r.crack_x  = 0.5 * (m.mesh.reference_x[g.joints.node_a0[j]] + m.mesh.reference_x[g.joints.node_a1[j]]);
                   r.crack_y  = 0.5 * (m.mesh.reference_y[g.joints.node_a0[j]] + m.mesh.reference_y[g.joints.node_a1[j]]);
                 }
@@ -81,7 +115,7 @@ namespace rc_fdem::test_support
             largest_bottom = std::max(largest_bottom, B.steel[j].strain);
         bottom_strain.push_back(largest_bottom);
         if (r.yield < 0.0 && largest_bottom >= yield_strain)
-          r.yield = force.back();
+          r.yield = moment_load.back();
         for (int k = 0; k < 19; ++k)
           solver.step();
       }
@@ -93,19 +127,22 @@ namespace rc_fdem::test_support
       {
         if (bottom_strain[i + window / 2] > hardening_onset + 2e-3)
           break;
-        std::vector<double> part(force.begin() + i, force.begin() + i + window);
+        std::vector<double> part(moment_load.begin() + i, moment_load.begin() + i + window);
         std::nth_element(part.begin(), part.begin() + window / 2, part.end());
         if (part[window / 2] > r.capacity)
           r.capacity = part[window / 2], r.capacity_deflection = deflection[i + window / 2],
+          r.plate_load_at_capacity = force[i + window / 2],
           r.strain_at_capacity = *std::max_element(bottom_strain.begin(), bottom_strain.begin() + i + window);
       }
     {
-      std::vector<double> last(force.end() - window, force.end());
+      std::vector<double> last(moment_load.end() - window, moment_load.end());
       std::nth_element(last.begin(), last.begin() + window / 2, last.end());
       r.final_load       = last[window / 2];
       r.final_deflection = deflection.back();
       r.final_strain     = *std::max_element(bottom_strain.end() - window, bottom_strain.end());
     }
+    std::printf("beam %s: loads as 4 M_max / L (the largest bending moment as a midspan point load)\n",
+                scene_name.c_str());
     std::printf("beam %s: cracking %.4e N at (%.3f, %.3f), hand %.4e N (%+.2f %%)\n", scene_name.c_str(),
                 r.cracking, r.crack_x, r.crack_y, hand.cracking, 100.0 * (r.cracking / hand.cracking - 1.0));
     if (r.yield > 0.0)
@@ -115,10 +152,10 @@ namespace rc_fdem::test_support
       std::printf("beam %s: the bottom bars do not yield; their largest crack strain up to the "
                   "capacity is %.4e = %.3f eps_y\n",
                   scene_name.c_str(), r.strain_at_capacity, r.strain_at_capacity / yield_strain);
-    std::printf("beam %s: capacity %.4e N at %.2f mm, hand %.4e N (%+.2f %%); largest relative "
-                "residual %.3e\n",
+    std::printf("beam %s: capacity %.4e N at %.2f mm, hand %.4e N (%+.2f %%), plate load there "
+                "%.4e N; largest relative residual %.3e\n",
                 scene_name.c_str(), r.capacity, 1e3 * r.capacity_deflection, hand.capacity,
-                100.0 * (r.capacity / hand.capacity - 1.0), r.worst_residual);
+                100.0 * (r.capacity / hand.capacity - 1.0), r.plate_load_at_capacity, r.worst_residual);
     std::printf("beam %s: at the end, %.2f mm: load %.4e N (%.3f of the capacity), bottom bars "
                 "%.3f eps_y at a crack\n",
                 scene_name.c_str(), 1e3 * r.final_deflection, r.final_load, r.final_load / r.capacity,
