@@ -285,7 +285,7 @@ namespace rc_fdem::app
         write_summary(folder.path() + "/summary.json", scene, summary, with_fracture);
         std::cout << "  energy: kinetic " << ledger.kinetic << " J, strain " << ledger.strain
                   << " J, bond " << ledger.bond << " J, viscous " << ledger.viscous
-                  << " J, fracture " << ledger.fracture << " J, contact and bars stored "
+                  << " J, fracture " << ledger.fracture << " J, force passes (contact, bars, interlock) stored "
                   << ledger.other_stored << " J, dissipated " << ledger.other_dissipated
                   << " J, external work " << ledger.external_work << " J, residual "
                   << ledger.residual() << " J (" << ledger.relative_residual() << " of "

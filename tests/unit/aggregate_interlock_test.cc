@@ -1,14 +1,16 @@
 // Aggregate interlock across broken concrete joints (doc/theory/concrete_joint.md,
 // "Aggregate interlock"): the crack-shear limit against the MCFT formula written here
 // in its own units (MPa, mm), the stick-slide return mapping, the pass on a broken
-// joint moved by hand (forces, work, letting go), and a scene that asks for it or not.
-// ctest-labels: fracture joints
+// joint moved by hand (forces, work, letting go), a scene that asks for it or not, and a
+// cracked bar whose far part slides across the open crack in the whole time loop.
+// ctest-labels: fracture joints verification
 #include <rc_fdem/joints/aggregate_interlock_pass.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
+#include <sstream>
 
 #include "scene_fixture.h"
 
@@ -206,4 +208,121 @@ TEST(AggregateInterlockPass, BuiltOnlyForASceneThatAsksForIt)
 {
   EXPECT_EQ(n_interlock_passes(test_support::model_from_text(split_block_scene(false), "no_il")), 0u);
   EXPECT_EQ(n_interlock_passes(test_support::model_from_text(split_block_scene(true), "il")), 1u);
+}
+
+namespace
+{
+  // A bar one element deep (a single row of squares, h = b): pulled in x until a vertical
+  // joint breaks and its faces are `opening` apart, then the far part is moved across the
+  // crack. Returns the mean transverse reaction on the moving part over the last fifth of the
+  // slide, and the expected force from the crack's opening then.
+  struct SlideResult
+  {
+    double reaction = 0.0, expected = 0.0, residual = 0.0, dissipated = 0.0, work = 0.0;
+    unsigned int broken = 0;
+  };
+
+  SlideResult
+  slide_across_a_crack(const bool interlock, const double opening)
+  {
+    const double b = 0.02, t = 0.05, v = 0.05;
+    std::ostringstream s;
+    s << "set Materials = c\nset Bodies = bar\nset Constraints = fixed, pull\n"
+         "subsection Model\n set Thickness = " << t << "\nend\n"
+         "subsection Material c\n set Viscous damping = 2e4\n set Fracture = true\n"
+         " set Tensile strength = 3e6\n set Cohesion = 12e6\n set Fracture energy mode I = 30\n"
+         " set Fracture energy mode II = 300\n set Compressive strength = 40e6\n"
+      << (interlock ? " set Aggregate interlock = true\n set Aggregate size = 0.01\n" : "")
+      << "end\n"
+         "subsection Body bar\n set Material = c\n set Upper right corner = 0.1, " << b
+      << "\n set Element size = " << b << "\nend\n"
+         "subsection Constraint fixed\n set Box lower corner = -1e-9, -1\n"
+         " set Box upper corner = 1e-9, 1\nend\n"
+         "subsection Constraint pull\n set Box lower corner = 0.099999999, -1\n"
+         " set Box upper corner = 0.100000001, 1\n set Velocity = " << v << ", 0\nend\n";
+    auto m = test_support::model_from_text(s.str(), interlock ? "slide_il" : "slide");
+    const double dt = 0.5 * m.critical.dt_critical;
+    std::vector<ForcePass *> passes;
+    ExplicitSolver           solver(test_support::full_solver_parts(m, passes), dt, 1);
+    const auto &group = m.fracture_groups[0];
+    auto crack_opening = [&](const unsigned int p) {
+      const BrokenJoint &j = group.broken.at(0);
+      const auto g = joint_geometry(m.state.x.data(), m.state.y.data(), j.node_a0, j.node_a1, j.node_b0, j.node_b1);
+      const double w = gauss_weight_first_end[p];
+      const double dx = w * g.d0x + (1 - w) * g.d1x, dy = w * g.d0y + (1 - w) * g.d1y;
+      return std::abs(dx * g.ty - dy * g.tx);
+    };
+    // pull until a joint has broken and opened by `opening`
+    SlideResult r;
+    for (unsigned long step = 0; step < 100000; ++step)
+      {
+        solver.step();
+        if (!group.broken.empty() && 0.5 * (crack_opening(0) + crack_opening(1)) >= opening)
+          break;
+      }
+    EXPECT_FALSE(group.broken.empty()) << "the bar never cracked";
+    if (group.broken.empty())
+      return r;
+    // then hold the near part and move the far part across the crack, both rigidly (a
+    // free bar would bend instead of sliding): every node joins one of the two constraints
+    const double x_crack = 0.5 * (m.state.x[group.broken[0].node_a0] + m.state.x[group.broken[0].node_b0]);
+    const unsigned int n = m.mesh.n_triangles;
+    auto &near = m.constraints[0], &far = m.constraints[1];
+    near.nodes.clear(), far.nodes.clear();
+    far.velocity_x = 0.0, far.velocity_y = v;
+    for (unsigned int e = 0; e < n; ++e)
+      {
+        const bool beyond = m.state.x[e] + m.state.x[n + e] + m.state.x[2 * n + e] > 3.0 * x_crack;
+        for (unsigned int k = 0; k < 3; ++k)
+          {
+            const unsigned int i = k * n + e;
+            (beyond ? far : near).nodes.push_back(i);
+            m.state.vx[i] = 0.0, m.state.vy[i] = beyond ? v : 0.0;
+            m.state.inverse_mass_x[i] = m.state.inverse_mass_y[i] = 0.0;
+          }
+      }
+    const unsigned long slide_steps = static_cast<unsigned long>(40e-6 / v / dt); // 40 um
+    double sum = 0.0;
+    unsigned long samples = 0;
+    energy::EnergyLedger ledger;
+    for (unsigned long step = 0; step < slide_steps; ++step)
+      {
+        ledger = solver.step_with_energy();
+        r.residual = std::max(r.residual, ledger.relative_residual());
+        if (step > 4 * slide_steps / 5)
+          {
+            double rx, ry;
+            far.reaction(m.state, rx, ry);
+            sum += ry, ++samples;
+          }
+      }
+    r.reaction = sum / samples;
+    r.broken   = group.broken.size();
+    const AggregateInterlockParameters law = make_aggregate_interlock_parameters(40e6, 0.01);
+    const double half_area = 0.5 * b * t;
+    r.expected = half_area * (interlock_strength(law, crack_opening(0)) + interlock_strength(law, crack_opening(1)));
+    r.dissipated = ledger.other_dissipated;
+    r.work = r.expected * 40e-6; // the limit force over the slide, nearly all of it sliding
+    return r;
+  }
+} // namespace
+
+// In the whole model: once the crack slides, the moving part carries the interlock limit
+// tau_max(w) b t of the open crack (and nothing without interlock), the slip work is
+// dissipated, and the ledger balances.
+TEST(AggregateInterlockPass, AnOpenCrackInABarCarriesTheLimitShearWhenItSlides)
+{
+  const SlideResult with = slide_across_a_crack(true, 3e-4);
+  const SlideResult without = slide_across_a_crack(false, 3e-4);
+  EXPECT_EQ(with.broken, 1u);
+  // the constraint holds the far part back: +y against its motion; rigid parts, so to round-off
+  EXPECT_NEAR(with.reaction, with.expected, 1e-6 * with.expected);
+  EXPECT_NEAR(with.expected, 1882.0, 20.0); // 1.88 MPa x 0.02 m x 0.05 m at w = 0.3 mm
+  EXPECT_LT(std::abs(without.reaction), 0.01 * with.expected);
+  EXPECT_NEAR(with.dissipated - without.dissipated, with.work, 0.01 * with.work);
+  EXPECT_LT(with.residual, 1e-3);
+  std::printf("sliding crack: reaction %.1f N, tau_max(w) b t %.1f N (%+.2f %%), without interlock "
+              "%.2f N; slip work %.4f J (limit x slide %.4f J); residual %.2e\n",
+              with.reaction, with.expected, 100.0 * (with.reaction / with.expected - 1.0),
+              without.reaction, with.dissipated - without.dissipated, with.work, with.residual);
 }

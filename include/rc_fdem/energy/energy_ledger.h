@@ -10,7 +10,7 @@ namespace rc_fdem::energy
    *   initial + external work = kinetic + strain + bond + viscous + fracture
    *                             + other stored + other dissipated + residual.
    * External work is done by moving constraints and by gravity; the other terms are
-   * those of the force passes (contact, bars), each broken down in history.csv. The residual is what
+   * those of the force passes (contact, bars, interlock), each broken down in history.csv. The residual is what
    * the time integration did not conserve; it is judged against the largest energy
    * the run has seen.
    */
@@ -22,8 +22,8 @@ namespace rc_fdem::energy
     double bond          = 0.0; // joints, recoverable
     double viscous       = 0.0; // dissipated by the viscous term
     double fracture      = 0.0; // dissipated by softening joints (work on them - recoverable)
-    double other_stored     = 0.0; // force passes: penalty energy of contacts, bars
-    double other_dissipated = 0.0; // force passes: friction, plastic work
+    double other_stored     = 0.0; // force passes: penalty energy of contacts, bars, interlock springs
+    double other_dissipated = 0.0; // force passes: friction, plastic work, interlock slip
     double external_work = 0.0;
     double initial       = 0.0; // kinetic + stored energy at t = 0
     double scale         = 0.0; // largest energy magnitude seen so far
