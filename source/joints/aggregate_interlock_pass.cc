@@ -41,8 +41,7 @@ namespace rc_fdem::joints
               {
                 const double w  = gauss_weight_first_end[p];
                 const double dx = w * j.d0x + (1.0 - w) * j.d1x, dy = w * j.d0y + (1.0 - w) * j.d1y;
-                const double s  = dx * j.tx + dy * j.ty;
-                points.push_back({s, s, 0.0});
+                points.push_back({dx * j.tx + dy * j.ty, dx, dy, 0.0, 0.0, 0.0});
               }
             ++n_taken_up;
           }
@@ -98,10 +97,14 @@ namespace rc_fdem::joints
             const double    dx = w * j.d0x + (1.0 - w) * j.d1x, dy = w * j.d0y + (1.0 - w) * j.d1y;
             const double    opening = dx * j.ty - dy * j.tx, sliding = dx * j.tx + dy * j.ty;
             const double    tau = interlock_shear(law, stiffness[i], opening, sliding, point);
-            // trapezoid of the traction over the sliding increment, as the concrete joints
-            work += half_area[i] * 0.5 * (tau + point.shear) * (sliding - point.sliding);
+            // trapezoid of the traction over the gap increment: the work the joint's forces
+            // take from the nodes
+            work += half_area[i] * 0.5 *
+                    ((tau * j.tx + point.traction_x) * (dx - point.gap_x) +
+                     (tau * j.ty + point.traction_y) * (dy - point.gap_y));
             stored += half_area[i] * 0.5 * tau * tau / stiffness[i];
-            point.sliding = sliding, point.shear = tau;
+            point.gap_x = dx, point.gap_y = dy, point.shear = tau;
+            point.traction_x = tau * j.tx, point.traction_y = tau * j.ty;
             const double F = half_area[i] * tau;
             f0 += w * F, f1 += (1.0 - w) * F;
             far_points += dx * dx + dy * dy >= a2;

@@ -52,11 +52,18 @@ namespace rc_fdem::joints
     return p.strength_at_closure * 0.31 / (0.31 + w / p.opening_scale) * (1.0 - w / p.aggregate_size);
   }
 
-  /** One integration point of an interlocking crack: the spring's plastic part. */
+  /**
+   * One integration point of an interlocking crack: the spring's plastic part, and the
+   * gap vector d = b - a and traction tau t of the last pass, for the work by the trapezoid
+   * of the traction over the gap increment. (Over the sliding increment it would miss the
+   * term tau d . dt of a turning frame, which at openings of millimetres is not small.)
+   */
   struct InterlockPoint
   {
-    double plastic_sliding = 0.0; // m: the sliding at which the spring is unstressed
-    double sliding = 0.0, shear = 0.0; // m, Pa: at the last pass (work by the trapezoid)
+    double plastic_sliding = 0.0;        // m: the sliding at which the spring is unstressed
+    double gap_x = 0.0, gap_y = 0.0;     // m, at the last pass
+    double shear = 0.0;                  // Pa, at the last pass
+    double traction_x = 0.0, traction_y = 0.0; // Pa: shear t, at the last pass
   };
 
   /**
