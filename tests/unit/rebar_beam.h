@@ -163,24 +163,26 @@ namespace rc_fdem::test_support
     return r;
   }
   /// What every beam case asserts: the first crack flexural (middle third, bottom),
-  /// cracking and capacity within 15 % of the hand analysis, the ledger balanced.
+  /// cracking and capacity within `tolerance` of the hand analysis (issue 5 asks 15 %), the
+  /// ledger balanced.
   inline void
-  expect_flexural_cracking_and_capacity(const BeamResult &r, const HandAnalysis &hand)
+  expect_flexural_cracking_and_capacity(const BeamResult &r, const HandAnalysis &hand,
+                                        const double tolerance = 0.15)
   {
-    EXPECT_NEAR(r.cracking / hand.cracking, 1.0, 0.15);
+    EXPECT_NEAR(r.cracking / hand.cracking, 1.0, tolerance);
     EXPECT_GT(r.crack_x, 1.0);
     EXPECT_LT(r.crack_y, 0.1);
-    EXPECT_NEAR(r.capacity / hand.capacity, 1.0, 0.15);
+    EXPECT_NEAR(r.capacity / hand.capacity, 1.0, tolerance);
     EXPECT_LT(r.worst_residual, 0.01);
   }
 
-  /// A flexural failure: the bottom bars yield within 15 % of the hand analysis and the beam
-  /// keeps its load while they strain past yield (a shear failure drops it).
+  /// A flexural failure: the bottom bars yield within `tolerance` of the hand analysis and
+  /// the beam keeps its load while they strain past yield (a shear failure drops it).
   inline void
-  expect_flexural_yield(const BeamResult &r, const HandAnalysis &hand)
+  expect_flexural_yield(const BeamResult &r, const HandAnalysis &hand, const double tolerance = 0.15)
   {
     ASSERT_GT(r.yield, 0.0) << "the bottom bars do not yield";
-    EXPECT_NEAR(r.yield / hand.yield, 1.0, 0.15);
+    EXPECT_NEAR(r.yield / hand.yield, 1.0, tolerance);
     EXPECT_GT(r.final_strain, 3.0 * yield_strain);
     EXPECT_GT(r.final_load, 0.95 * r.capacity);
   }
