@@ -59,6 +59,10 @@ namespace rc_fdem::joints
   inline double
   tensile_dynamic_increase_factor(const TensileDifParameters &p, const double strain_rate) noexcept
   {
+    // closing, at rest or slower than rate_s: pow(1, delta) is exactly 1, so skip it (in a
+    // vibrating beam about half the points every step)
+    if (strain_rate <= dif_static_strain_rate)
+      return 1.0;
     const double rate  = std::min(p.max_strain_rate, std::max(dif_static_strain_rate, strain_rate));
     const double ratio = rate / dif_static_strain_rate;
     return rate <= dif_transition_strain_rate ? std::pow(ratio, p.exponent)
