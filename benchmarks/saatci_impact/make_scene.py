@@ -13,7 +13,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "saatci_static"))
-from specimens import SPECIMENS, concrete_of  # noqa: E402
+from specimens import SPECIMENS, bar_sections, concrete_of, steel_sections  # noqa: E402
 
 # measured first impact (secondary transcription; ../../../shared/data/saatci2009)
 MEASURED = {
@@ -47,7 +47,6 @@ f_c_MPa, f_t_MPa = concrete["f_c"] / 1e6, specimen["f_t"] / 1e6
 c_MPa = 2 * f_t_MPa
 G_f = concrete["G_f"]
 G_II = 10 * G_f
-spacing_mm = 1e3 * spacing
 n_stirrups = 2 * per_side
 
 sys.stdout.write(f"""# Toronto drop-weight test {name} (Saatci & Vecchio 2009), first impact: a 211 kg
@@ -173,53 +172,6 @@ subsection Probe midspan_deflection
   set Component = y
 end
 
-# No. 30 bars: 464 / 630 MPa, eps_y = 2.38e-3 (paper); E_s = 464 / 2.38e-3
-subsection Steel longitudinal
-  set Elastic modulus        = 195e9
-  set Yield stress           = 464e6
-  set Ultimate stress        = 630e6
-  set Hardening onset strain = 0.01
-  set Ultimate strain        = 0.1
-end
-
-# D6 wire: 605 / 652 MPa, eps_y = 3.18e-3 (paper)
-subsection Steel stirrup
-  set Elastic modulus        = 190e9
-  set Yield stress           = 605e6
-  set Ultimate stress        = 652e6
-  set Hardening onset strain = 0.0035
-  set Ultimate strain        = 0.05
-end
-
-# 2 No. 30 (700 mm^2 each) at 53 mm from the bottom and from the top face
-subsection Bar bottom
-  set Steel        = longitudinal
-  set Start point  = -2.41, 0.053
-  set End point    = 2.41, 0.053
-  set Bars in line = 2
-  set Bar diameter = 0.0299
-  set Bar area     = 700e-6
-  set Strain probe = 0.0125, 0.053
-end
-
-subsection Bar top
-  set Steel        = longitudinal
-  set Start point  = -2.41, 0.357
-  set End point    = 2.41, 0.357
-  set Bars in line = 2
-  set Bar diameter = 0.0299
-  set Bar area     = 700e-6
-end
-
-# closed D6 stirrups every {spacing_mm:.0f} mm over the whole beam, two legs of 38.71 mm^2 each
-subsection Bar stirrups
-  set Steel        = stirrup
-  set Start point  = {first_stirrup:g}, 0.03
-  set End point    = {first_stirrup:g}, 0.38
-  set Bars in line = 2
-  set Bar diameter = 0.00702
-  set Bar area     = 38.71e-6
-  set Copies       = {n_stirrups}
-  set Copy offset  = {spacing:g}, 0
-end
+{steel_sections()}
+{bar_sections(-2.41, 2.41, 0.0125, first_stirrup, n_stirrups, spacing)}
 """)

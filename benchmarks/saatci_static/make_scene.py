@@ -15,7 +15,7 @@ failure)
 """
 import sys
 
-from specimens import SPECIMENS, concrete_of
+from specimens import SPECIMENS, bar_sections, concrete_of, steel_sections
 
 specimen = SPECIMENS[sys.argv[1]]
 concrete = concrete_of(specimen)
@@ -125,55 +125,6 @@ subsection Probe deflection
   set Component        = y
 end
 
-# No. 30 bars: 464 / 630 MPa, eps_y = 2.38e-3 (paper); E_s = 464 / 2.38e-3;
-# eps_sh and eps_u are not reported: assumed 0.01 and 0.10.
-subsection Steel longitudinal
-  set Elastic modulus        = 195e9
-  set Yield stress           = 464e6
-  set Ultimate stress        = 630e6
-  set Hardening onset strain = 0.01
-  set Ultimate strain        = 0.1
-end
-
-# D6 wire: 605 / 652 MPa, eps_y = 3.18e-3 (paper); eps_sh, eps_u assumed.
-subsection Steel stirrup
-  set Elastic modulus        = 190e9
-  set Yield stress           = 605e6
-  set Ultimate stress        = 652e6
-  set Hardening onset strain = 0.0035
-  set Ultimate strain        = 0.05
-  set Post-yield slip coefficient = {stirrup_c_pl}
-end
-
-# 2 No. 30 (700 mm^2 each) at 53 mm from the bottom and from the top face
-subsection Bar bottom
-  set Steel        = longitudinal
-  set Start point  = {-overhang + 0.03}, {cover_centroid}
-  set End point    = {half_span}, {cover_centroid}
-  set Bars in line = 2
-  set Bar diameter = 0.0299
-  set Bar area     = 700e-6
-  set Strain probe = {half_span - 0.5 * h}, {cover_centroid}
-end
-
-subsection Bar top
-  set Steel        = longitudinal
-  set Start point  = {-overhang + 0.03}, {depth - cover_centroid}
-  set End point    = {half_span}, {depth - cover_centroid}
-  set Bars in line = 2
-  set Bar diameter = 0.0299
-  set Bar area     = 700e-6
-end
-
-# closed D6 stirrups every {stirrup_spacing * 1000:.0f} mm: one line per stirrup, its two legs counted
-# (Bars in line = 2, 38.71 mm^2 each)
-subsection Bar stirrups
-  set Steel        = stirrup
-  set Start point  = {stirrup_spacing / 2}, 0.03
-  set End point    = {stirrup_spacing / 2}, {depth - 0.03}
-  set Bars in line = 2
-  set Bar diameter = 0.00702
-  set Bar area     = 38.71e-6
-  set Copies       = {int(round((half_span - stirrup_spacing / 2) / stirrup_spacing)) }
-  set Copy offset  = {stirrup_spacing}, 0
-end""")
+{steel_sections(stirrup_c_pl)}
+{bar_sections(-overhang + 0.03, half_span, half_span - 0.5 * h, stirrup_spacing / 2,
+              int(round((half_span - stirrup_spacing / 2) / stirrup_spacing)), stirrup_spacing)}""")
