@@ -16,6 +16,6 @@ fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 if [ "${1:-}" != "--no-run" ]; then
-  scene="${1:-parameters/elastic_beam.prm}"
+  scene="${1:-parameters/ss2a.prm}"
   ./build/rc_fdem "$scene"
 fi
