@@ -330,7 +330,7 @@ TEST(RebarFragmentation, BarsInFragmentingConcreteStayFiniteAndBalanced)
   EXPECT_GT(yielded, 50u);
   EXPECT_GE(broken, 1u);
   EXPECT_GT(values[1], 0.2 * ledger.scale); // the bars take a good part of the energy
-  // 5e-3: measured 2.6e-3 with contact (8.5e-4 before broken joints had to be apart
-  // along the whole edge to leave; see the closing note of session 2)
+  // 5e-3: measured 2.2e-3 with contact and interlock, 2.6e-3 with contact alone (8.5e-4
+  // before broken joints had to be apart along the whole edge to leave; session 2's note)
   EXPECT_LT(worst, 5e-3);
 }
