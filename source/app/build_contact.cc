@@ -117,8 +117,6 @@ namespace rc_fdem::app
   void
   add_contact_pass(contact::ContactSetup setup, Model &model)
   {
-    setup.fracture_groups   = model.fracture_groups.data();
-    setup.n_fracture_groups = model.fracture_groups.size();
     model.force_passes.push_back(std::make_unique<contact::ContactPass>(std::move(setup)));
   }
 } // namespace rc_fdem::app

@@ -124,6 +124,7 @@ namespace rc_fdem::app
         {"max strength factor", "Maximum strength factor"},
         {"reload stiffness", "Reload stiffness ratio"},
         {"compressive strength", "Compressive strength"},
+        {"aggregate size", "Aggregate size"},
         {"max strain rate", "Maximum strain rate"}};
       for (const auto &[key, entry] : names)
         if (message.find(key) != std::string::npos)
@@ -200,6 +201,10 @@ namespace rc_fdem::app
               g.law = joints::make_concrete_joint_parameters(in);
               if (f.strain_rate_effect)
                 g.dif = joints::make_tensile_dif_parameters(f.compressive_strength, f.max_strain_rate);
+              g.aggregate_interlock = f.aggregate_interlock;
+              if (f.aggregate_interlock)
+                g.interlock = joints::make_aggregate_interlock_parameters(f.compressive_strength,
+                                                                          f.aggregate_size);
             }
           catch (const std::invalid_argument &e)
             {
@@ -214,27 +219,15 @@ namespace rc_fdem::app
 
     /** The interlock pass, if any fracturing material asks for it; after the groups exist. */
     void
-    add_interlock_pass(const Scene &scene, Model &model)
+    add_interlock_pass(Model &model)
     {
-      joints::AggregateInterlockSetup setup;
-      bool                            any = false;
-      for (unsigned int m = 0; m < scene.materials.size(); ++m)
-        if (scene.fracture[m].enabled)
+      for (const auto &g : model.fracture_groups)
+        if (g.aggregate_interlock)
           {
-            const auto &f = scene.fracture[m];
-            setup.enabled.push_back(f.aggregate_interlock);
-            setup.parameters.push_back(
-              f.aggregate_interlock ?
-                joints::make_aggregate_interlock_parameters(f.compressive_strength, f.aggregate_size) :
-                joints::AggregateInterlockParameters{});
-            any = any || f.aggregate_interlock;
+            model.force_passes.push_back(
+              std::make_unique<joints::AggregateInterlockPass>(model.mesh.n_triangles));
+            return;
           }
-      if (!any)
-        return;
-      setup.fracture_groups   = model.fracture_groups.data();
-      setup.n_fracture_groups = model.fracture_groups.size();
-      setup.n_triangles       = model.mesh.n_triangles;
-      model.force_passes.push_back(std::make_unique<joints::AggregateInterlockPass>(std::move(setup)));
     }
 
     void
@@ -302,7 +295,7 @@ namespace rc_fdem::app
     build_fracture_groups(scene, model);
     if (contact)
       add_contact_pass(std::move(*contact), model);
-    add_interlock_pass(scene, model);
+    add_interlock_pass(model);
     if (!model.force_passes.empty())
       model.loads.resize(model.mesh.n_nodes());
     return model;

@@ -56,7 +56,6 @@ namespace rc_fdem::contact
           candidate_of_triangle[e] = candidates.size();
           candidates.push_back(e);
         }
-    broken_seen.assign(setup.n_fracture_groups, 0);
 
     body_pair_of.assign(n_bodies * n_bodies, none);
     for (unsigned int a = 0; a < n_bodies; ++a)
@@ -94,6 +93,13 @@ namespace rc_fdem::contact
   }
 
   void
+  ContactPass::attach_fracture_groups(std::vector<joints::ConcreteJointGroup> &groups)
+  {
+    fracture_groups = &groups;
+    broken_seen.resize(groups.size(), 0); // a second solver on the same model goes on from here
+  }
+
+  void
   ContactPass::open_broken_faces(const bool scan_damage)
   {
     bool opened = false;
@@ -105,9 +111,11 @@ namespace rc_fdem::contact
           opened = true;
         }
     };
-    for (unsigned int g = 0; g < setup.n_fracture_groups; ++g)
+    if (!fracture_groups)
+      return;
+    for (unsigned int g = 0; g < fracture_groups->size(); ++g)
       {
-        const auto &group  = setup.fracture_groups[g];
+        const auto &group  = (*fracture_groups)[g];
         const auto &broken = group.broken;
         for (; broken_seen[g] < broken.size(); ++broken_seen[g])
           {
@@ -184,7 +192,7 @@ namespace rc_fdem::contact
   ContactPass::add_forces(const NodalState &state, NodalLoads &loads, const double /*time*/,
                           const double dt, const bool /*with_energy*/)
   {
-    open_broken_faces(setup.n_fracture_groups > 0 && steps % damage_scan_interval == 0);
+    open_broken_faces(steps % damage_scan_interval == 0);
     const unsigned int n_candidates = candidates.size();
     candidate_node_x.resize(3 * n_candidates);
     candidate_node_y.resize(3 * n_candidates);

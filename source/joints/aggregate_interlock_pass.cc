@@ -7,24 +7,32 @@
 
 namespace rc_fdem::joints
 {
-  AggregateInterlockPass::AggregateInterlockPass(AggregateInterlockSetup s)
-    : setup(std::move(s))
+  AggregateInterlockPass::AggregateInterlockPass(const unsigned int n_triangles)
+    : n_triangles(n_triangles)
+  {}
+
+  void
+  AggregateInterlockPass::attach_fracture_groups(std::vector<ConcreteJointGroup> &groups)
   {
-    taken_up.assign(setup.n_fracture_groups, 0);
+    fracture_groups = &groups;
+    taken_up.resize(groups.size(), 0); // a second solver on the same model goes on from here
   }
 
   void
   AggregateInterlockPass::take_up_broken_joints(const NodalState &state)
   {
-    for (unsigned int g = 0; g < setup.n_fracture_groups; ++g)
+    if (!fracture_groups)
+      return;
+    for (unsigned int g = 0; g < fracture_groups->size(); ++g)
       {
-        const auto &broken = setup.fracture_groups[g].broken;
-        if (!setup.enabled[g])
+        const ConcreteJointGroup &source = (*fracture_groups)[g];
+        const auto               &broken = source.broken;
+        if (!source.aggregate_interlock)
           {
             taken_up[g] = broken.size();
             continue;
           }
-        const double p_t = setup.fracture_groups[g].law.tangential_penalty;
+        const double p_t = source.law.tangential_penalty;
         for (; taken_up[g] < broken.size(); ++taken_up[g])
           {
             const BrokenJoint &b = broken[taken_up[g]];
@@ -84,7 +92,7 @@ namespace rc_fdem::joints
     stored = 0.0;
     for (unsigned int i = 0; i < node_a0.size(); ++i)
       {
-        const AggregateInterlockParameters &law = setup.parameters[group[i]];
+        const AggregateInterlockParameters &law = (*fracture_groups)[group[i]].interlock;
         const unsigned int a0 = node_a0[i], a1 = node_a1[i], b0 = node_b0[i], b1 = node_b1[i];
         const JointGeometry j = joint_geometry(x, y, a0, a1, b0, b1);
         const double        a2 = law.aggregate_size * law.aggregate_size;
@@ -172,8 +180,8 @@ namespace rc_fdem::joints
   AggregateInterlockPass::cell_fields(std::vector<std::pair<std::string, std::vector<double>>> &fields) const
   {
     // per triangle: the largest |shear stress| carried across its broken edges
-    std::vector<double> shear(setup.n_triangles, 0.0);
-    const unsigned int  n = setup.n_triangles;
+    std::vector<double> shear(n_triangles, 0.0);
+    const unsigned int  n = n_triangles;
     for (unsigned int i = 0; i < node_a0.size(); ++i)
       {
         const double tau = std::max(std::abs(points[2 * i].shear), std::abs(points[2 * i + 1].shear));

@@ -48,6 +48,9 @@ namespace rc_fdem
           n_fracture_blocks.push_back(n_blocks(g.joints.n_joints, block_size));
           fracture_blocks.emplace_back(n_fracture_blocks.back());
         }
+    if (parts.fracture_groups)
+      for (ForcePass *pass : parts.force_passes)
+        pass->attach_fracture_groups(*parts.fracture_groups);
     const bool with_loads = !parts.force_passes.empty();
     kernel = select_kernel(parts.damping, parts.gravity, with_joints, with_loads);
     if (with_loads)

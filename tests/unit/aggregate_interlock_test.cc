@@ -86,10 +86,10 @@ namespace
       state.resize(4), loads.resize(4);
       state.x = {0.0, L, 0.0, L}, state.y = {0.0, 0.0, 0.0, 0.0};
       groups[0].law.tangential_penalty = p_t;
-      AggregateInterlockSetup setup;
-      setup.fracture_groups = groups.data(), setup.n_fracture_groups = 1;
-      setup.enabled = {enabled}, setup.parameters = {law}, setup.n_triangles = 4;
-      pass = std::make_unique<AggregateInterlockPass>(std::move(setup));
+      groups[0].aggregate_interlock    = enabled;
+      groups[0].interlock              = law;
+      pass = std::make_unique<AggregateInterlockPass>(4);
+      pass->attach_fracture_groups(groups);
     }
     void
     break_joint()

@@ -23,10 +23,6 @@ namespace rc_fdem::contact
     std::vector<double>                          longest_edge; // per triangle, m
     std::vector<mesh::DiscreteMesh::JointTopology> joints;
     std::vector<mesh::DiscreteMesh::FreeEdge>      free_edges;
-    // the fracture groups (their broken joints open faces); the array, not the vector,
-    // so that moving the model that owns them keeps this valid
-    joints::ConcreteJointGroup *fracture_groups   = nullptr;
-    unsigned int                n_fracture_groups = 0;
     std::vector<std::string> body_names;
     std::vector<bool>        body_fixed;        // supports: never move, never tested against each other
     std::vector<bool>        body_fractures;    // its fragments may touch each other
@@ -46,7 +42,7 @@ namespace rc_fdem::contact
    * the forces added to the nodal loads before the triangle pass.
    *
    * Which triangles: those with a free edge, and both triangles of every joint that
-   * softens or has broken (taken from the fracture groups: broken joints every step,
+   * softens or has broken (taken from the fracture groups the solver attaches: broken joints every step,
    * softening ones every damage_scan_interval steps). Which pairs: triangles
    * of different bodies, unless both are fixed supports; triangles of the same body
    * only if it fractures, and they are not joined by an intact joint and do not
@@ -85,6 +81,8 @@ namespace rc_fdem::contact
     cell_fields(std::vector<std::pair<std::string, std::vector<double>>> &fields) const override;
     std::string
     report() const override;
+    void
+    attach_fracture_groups(std::vector<joints::ConcreteJointGroup> &groups) override;
 
     /** Total contact force of the last step by body `from` on body `on` [N]. */
     void
@@ -149,6 +147,7 @@ namespace rc_fdem::contact
     std::vector<unsigned int> candidate_of_triangle;
     // per triangle edge (3 e + k): the triangle it is joined to by an intact joint
     std::vector<unsigned int> bonded_neighbour;
+    std::vector<joints::ConcreteJointGroup> *fracture_groups = nullptr; // attached by the solver
     std::vector<unsigned int> broken_seen; // per fracture group: broken joints opened so far
     std::vector<double>       longest_edge; // per triangle, reference, m
 

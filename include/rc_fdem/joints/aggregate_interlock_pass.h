@@ -9,22 +9,10 @@
 
 namespace rc_fdem::joints
 {
-  /** What the interlock pass needs of the scene, fixed at set-up. */
-  struct AggregateInterlockSetup
-  {
-    // the fracture groups whose broken joints interlock; the array, not the vector, so
-    // that moving the model that owns them keeps this valid
-    ConcreteJointGroup *fracture_groups   = nullptr;
-    unsigned int        n_fracture_groups = 0;
-    // per group: whether its material interlocks, and the law's constants
-    std::vector<bool>                         enabled;
-    std::vector<AggregateInterlockParameters> parameters;
-    unsigned int                              n_triangles = 0; // for the per-triangle output
-  };
-
   /**
    * Aggregate interlock (aggregate_interlock.h) across the broken joints of the
-   * fracture groups whose material asks for it. A joint is taken up the step after it
+   * fracture groups (attached by the solver) whose material asks for it
+   * (`ConcreteJointGroup::aggregate_interlock`, with the group's `interlock` constants). A joint is taken up the step after it
    * broke, with its spring unstressed, and carries shear at its two Gauss points on
    * the joint's own tangential penalty p_t / h (so the stable time step, which counts
    * every joint's penalty, still holds). It is let go for good once its faces are
@@ -35,7 +23,8 @@ namespace rc_fdem::joints
   class AggregateInterlockPass final : public ForcePass
   {
   public:
-    explicit AggregateInterlockPass(AggregateInterlockSetup setup);
+    /** n_triangles: of the mesh, for the per-triangle output. */
+    explicit AggregateInterlockPass(unsigned int n_triangles);
 
     void
     add_forces(const NodalState &state, NodalLoads &loads, double time, double dt,
@@ -58,6 +47,8 @@ namespace rc_fdem::joints
     report() const override;
     void
     cell_fields(std::vector<std::pair<std::string, std::vector<double>>> &fields) const override;
+    void
+    attach_fracture_groups(std::vector<ConcreteJointGroup> &groups) override;
 
     /** Broken joints carrying interlock now. */
     unsigned int
@@ -78,7 +69,8 @@ namespace rc_fdem::joints
     void
     let_go_of_separated_joints();
 
-    AggregateInterlockSetup setup;
+    unsigned int                     n_triangles;
+    std::vector<ConcreteJointGroup> *fracture_groups = nullptr;
     std::vector<unsigned int> taken_up; // per group: broken joints looked at so far
 
     // active joints, structure-of-arrays, in the order they were taken up

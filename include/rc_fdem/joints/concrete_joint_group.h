@@ -1,5 +1,6 @@
 #pragma once
 
+#include <rc_fdem/joints/aggregate_interlock.h>
 #include <rc_fdem/joints/concrete_joint_law.h>
 #include <rc_fdem/joints/dynamic_increase_factor.h>
 #include <rc_fdem/joints/edge_force_slots.h>
@@ -62,6 +63,8 @@ namespace rc_fdem::joints
     TensileDifParameters    dif{};
     double                  max_factor_change = 0.0; // per step
     bool                    shear_softening = true, strain_rate_effect = false;
+    bool                    aggregate_interlock = false; // its broken joints interlock
+    AggregateInterlockParameters interlock{};
 
     JointSet                        joints;     // live joints only
     std::vector<unsigned int>       mesh_joint; // per live joint: index into the mesh's joints

@@ -8,6 +8,11 @@
 
 namespace rc_fdem
 {
+  namespace joints
+  {
+    struct ConcreteJointGroup;
+  }
+
   /**
    * Forces that effects other than triangles and joints put on nodes (contact,
    * reinforcement), gathered before the triangle pass. The fused triangle kernel adds
@@ -63,6 +68,18 @@ namespace rc_fdem
     report() const
     {
       return {};
+    }
+
+    /**
+     * The fracture groups of the run, given by the solver that runs the pass (so that
+     * a pass never holds a pointer into a model that moved, or into groups added after
+     * the model was built). A pass that reads broken joints keeps the reference; it is
+     * valid while that solver lives. Called once per solver; ignored by default.
+     */
+    virtual void
+    attach_fracture_groups(std::vector<joints::ConcreteJointGroup> &groups)
+    {
+      (void)groups;
     }
 
     /** Per-triangle fields for the VTU output (name, one value per triangle); none by default. */
