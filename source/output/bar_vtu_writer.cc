@@ -23,25 +23,6 @@ namespace rc_fdem::output
       bar_field,
       n_fields
     };
-
-    dealii::DataOutBase::Patch<1, 2>
-    line_patch(const double x0, const double y0, const double x1, const double y1, const unsigned int index)
-    {
-      dealii::DataOutBase::Patch<1, 2> patch;
-      patch.vertices[0]    = dealii::Point<2>(x0, y0);
-      patch.vertices[1]    = dealii::Point<2>(x1, y1);
-      patch.patch_index    = index;
-      patch.n_subdivisions = 1;
-      patch.reference_cell = dealii::ReferenceCells::Line;
-      patch.data.reinit(n_fields, 2);
-      return patch;
-    }
-
-    void
-    set_field(dealii::DataOutBase::Patch<1, 2> &patch, const Field field, const double value)
-    {
-      patch.data(field, 0) = patch.data(field, 1) = static_cast<float>(value);
-    }
   } // namespace
 
   BarVtuWriter::BarVtuWriter(std::string directory)
@@ -63,15 +44,15 @@ namespace rc_fdem::output
             const double w_end = E.weight_begin[a][e] + E.weight_change[a][e];
             ex += w_end * s.x[i], ey += w_end * s.y[i];
           }
-        auto patch = line_patch(bx, by, ex, ey, patches.size());
-        set_field(patch, kind, 0.0);
-        set_field(patch, stress, E.stress[e]);
-        set_field(patch, strain, E.steel[e].strain);
-        set_field(patch, plastic_strain, E.steel[e].plastic_strain);
-        set_field(patch, slip, 0.0);
-        set_field(patch, dowel_force, 0.0);
-        set_field(patch, state_field, bars.element_state(e));
-        set_field(patch, bar_field, E.bar[e]);
+        auto patch = line_patch(bx, by, ex, ey, patches.size(), n_fields);
+        set_line_field(patch, kind, 0.0);
+        set_line_field(patch, stress, E.stress[e]);
+        set_line_field(patch, strain, E.steel[e].strain);
+        set_line_field(patch, plastic_strain, E.steel[e].plastic_strain);
+        set_line_field(patch, slip, 0.0);
+        set_line_field(patch, dowel_force, 0.0);
+        set_line_field(patch, state_field, bars.element_state(e));
+        set_line_field(patch, bar_field, E.bar[e]);
         patches.push_back(std::move(patch));
       }
     const auto &J = bars.bar_joints;
@@ -83,18 +64,18 @@ namespace rc_fdem::output
             ax += J.weight_a[a][j] * s.x[J.node_a[a][j]], ay += J.weight_a[a][j] * s.y[J.node_a[a][j]];
             bx += J.weight_b[a][j] * s.x[J.node_b[a][j]], by += J.weight_b[a][j] * s.y[J.node_b[a][j]];
           }
-        auto patch = line_patch(ax, ay, bx, by, patches.size());
+        auto patch = line_patch(ax, ay, bx, by, patches.size(), n_fields);
         const bool   bonded  = J.status[j] == rebar::BarJointStatus::bonded;
         const bool   yielded = J.steel[j].plastic_strain != 0.0;
         const double state   = bonded ? 0.0 : J.status[j] == rebar::BarJointStatus::broken ? 3.0 : yielded ? 2.0 : 1.0;
-        set_field(patch, kind, 1.0);
-        set_field(patch, stress, bars.joint_axial_force(j) / J.area[j]);
-        set_field(patch, strain, bars.joint_strain(j));
-        set_field(patch, plastic_strain, J.steel[j].plastic_strain);
-        set_field(patch, slip, J.slip[j]);
-        set_field(patch, dowel_force, J.dowel_force[j]);
-        set_field(patch, state_field, state);
-        set_field(patch, bar_field, J.bar[j]);
+        set_line_field(patch, kind, 1.0);
+        set_line_field(patch, stress, bars.joint_axial_force(j) / J.area[j]);
+        set_line_field(patch, strain, bars.joint_strain(j));
+        set_line_field(patch, plastic_strain, J.steel[j].plastic_strain);
+        set_line_field(patch, slip, J.slip[j]);
+        set_line_field(patch, dowel_force, J.dowel_force[j]);
+        set_line_field(patch, state_field, state);
+        set_line_field(patch, bar_field, J.bar[j]);
         patches.push_back(std::move(patch));
       }
     const std::vector<std::string> names = {"kind", "stress", "strain", "plastic_strain",

@@ -24,24 +24,13 @@ namespace rc_fdem::output
       n_fields
     };
 
+    // a joint drawn between the midpoints of its faces' ends
     dealii::DataOutBase::Patch<1, 2>
-    line_patch(const NodalState &s, const unsigned int a0, const unsigned int a1,
-               const unsigned int b0, const unsigned int b1, const unsigned int index)
+    joint_patch(const NodalState &s, const unsigned int a0, const unsigned int a1,
+                const unsigned int b0, const unsigned int b1, const unsigned int index)
     {
-      dealii::DataOutBase::Patch<1, 2> patch;
-      patch.vertices[0]    = dealii::Point<2>(0.5 * (s.x[a0] + s.x[b0]), 0.5 * (s.y[a0] + s.y[b0]));
-      patch.vertices[1]    = dealii::Point<2>(0.5 * (s.x[a1] + s.x[b1]), 0.5 * (s.y[a1] + s.y[b1]));
-      patch.patch_index    = index;
-      patch.n_subdivisions = 1;
-      patch.reference_cell = dealii::ReferenceCells::Line;
-      patch.data.reinit(n_fields, 2);
-      return patch;
-    }
-
-    void
-    set_field(dealii::DataOutBase::Patch<1, 2> &patch, const Field field, const double value)
-    {
-      patch.data(field, 0) = patch.data(field, 1) = static_cast<float>(value);
+      return line_patch(0.5 * (s.x[a0] + s.x[b0]), 0.5 * (s.y[a0] + s.y[b0]), 0.5 * (s.x[a1] + s.x[b1]),
+                        0.5 * (s.y[a1] + s.y[b1]), index, n_fields);
     }
 
     // Separations of a joint from the positions (as the joint pass computes them).
@@ -74,30 +63,30 @@ namespace rc_fdem::output
         for (unsigned int j = 0; j < J.n_joints; ++j)
           {
             const unsigned int a0 = J.node_a0[j], a1 = J.node_a1[j], b0 = J.node_b0[j], b1 = J.node_b1[j];
-            auto patch = line_patch(s, a0, a1, b0, b1, patches.size());
+            auto patch = joint_patch(s, a0, a1, b0, b1, patches.size());
             const auto [open, slide] = mean_separation(s, a0, a1, b0, b1);
             const auto &p0 = group.points[2 * j].law, &p1 = group.points[2 * j + 1].law;
             const double d = std::max(p0.damage, p1.damage);
-            set_field(patch, opening, open);
-            set_field(patch, sliding, slide);
-            set_field(patch, damage, d);
-            set_field(patch, mode, static_cast<double>(joints::joint_damage_mode(p0, p1)));
-            set_field(patch, state_field, d > 0.0 ? 1.0 : 0.0);
-            set_field(patch, break_time, -1.0);
-            set_field(patch, group_field, g);
+            set_line_field(patch, opening, open);
+            set_line_field(patch, sliding, slide);
+            set_line_field(patch, damage, d);
+            set_line_field(patch, mode, static_cast<double>(joints::joint_damage_mode(p0, p1)));
+            set_line_field(patch, state_field, d > 0.0 ? 1.0 : 0.0);
+            set_line_field(patch, break_time, -1.0);
+            set_line_field(patch, group_field, g);
             patches.push_back(std::move(patch));
           }
         for (const auto &b : group.broken)
           {
-            auto patch = line_patch(s, b.node_a0, b.node_a1, b.node_b0, b.node_b1, patches.size());
+            auto patch = joint_patch(s, b.node_a0, b.node_a1, b.node_b0, b.node_b1, patches.size());
             const auto [open, slide] = mean_separation(s, b.node_a0, b.node_a1, b.node_b0, b.node_b1);
-            set_field(patch, opening, open);
-            set_field(patch, sliding, slide);
-            set_field(patch, damage, 1.0);
-            set_field(patch, mode, static_cast<double>(b.mode));
-            set_field(patch, state_field, 2.0);
-            set_field(patch, break_time, b.time);
-            set_field(patch, group_field, g);
+            set_line_field(patch, opening, open);
+            set_line_field(patch, sliding, slide);
+            set_line_field(patch, damage, 1.0);
+            set_line_field(patch, mode, static_cast<double>(b.mode));
+            set_line_field(patch, state_field, 2.0);
+            set_line_field(patch, break_time, b.time);
+            set_line_field(patch, group_field, g);
             patches.push_back(std::move(patch));
           }
       }

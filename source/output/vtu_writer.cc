@@ -34,6 +34,20 @@ namespace rc_fdem::output
     out << "  </Collection>\n</VTKFile>\n";
   }
 
+  dealii::DataOutBase::Patch<1, 2>
+  line_patch(const double x0, const double y0, const double x1, const double y1,
+             const unsigned int index, const unsigned int n_fields)
+  {
+    dealii::DataOutBase::Patch<1, 2> patch;
+    patch.vertices[0]    = dealii::Point<2>(x0, y0);
+    patch.vertices[1]    = dealii::Point<2>(x1, y1);
+    patch.patch_index    = index;
+    patch.n_subdivisions = 1;
+    patch.reference_cell = dealii::ReferenceCells::Line;
+    patch.data.reinit(n_fields, 2);
+    return patch;
+  }
+
   void
   write_line_series(const std::vector<dealii::DataOutBase::Patch<1, 2>> &patches,
                     const std::vector<std::string> &field_names, const double time,

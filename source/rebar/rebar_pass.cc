@@ -78,14 +78,7 @@ namespace rc_fdem::rebar
         double rx = 0.0, ry = 0.0, energy = 0.0;
         if (J.status[j] != BarJointStatus::broken)
           {
-            // bar direction at the crossing: the mean of the two elements' directions
-            double ux = direction_x[J.element_a[j]] + direction_x[J.element_b[j]];
-            double uy = direction_y[J.element_a[j]] + direction_y[J.element_b[j]];
-            const double norm = std::hypot(ux, uy);
-            if (norm > 0.0)
-              ux /= norm, uy /= norm;
-            else
-              ux = direction_x[J.element_a[j]], uy = direction_y[J.element_a[j]];
+            const auto [ux, uy] = crossing_direction(j);
             const double vx = -uy, vy = ux;
             const double w = gx * ux + gy * uy; // opening along the bar
             const double t = gx * vx + gy * vy; // transverse displacement
@@ -213,14 +206,24 @@ namespace rc_fdem::rebar
       }
   }
 
-  double
-  RebarPass::joint_axial_force(const unsigned int j) const
+  std::pair<double, double>
+  RebarPass::crossing_direction(const unsigned int j) const
   {
-    const auto &J = bar_joints;
+    const auto  &J  = bar_joints;
     const double ux = direction_x[J.element_a[j]] + direction_x[J.element_b[j]];
     const double uy = direction_y[J.element_a[j]] + direction_y[J.element_b[j]];
     const double norm = std::hypot(ux, uy);
-    return norm > 0.0 ? (J.resist_x[j] * ux + J.resist_y[j] * uy) / norm : 0.0;
+    if (norm > 0.0)
+      return {ux / norm, uy / norm};
+    return {direction_x[J.element_a[j]], direction_y[J.element_a[j]]}; // a bar folded back
+  }
+
+  double
+  RebarPass::joint_axial_force(const unsigned int j) const
+  {
+    const auto &J        = bar_joints;
+    const auto [ux, uy]  = crossing_direction(j);
+    return J.resist_x[j] * ux + J.resist_y[j] * uy;
   }
 
   void

@@ -31,6 +31,17 @@ namespace rc_fdem::output
   void
   write_pvd(const std::string &file, const std::vector<std::pair<double, std::string>> &records);
 
+  /** A line cell from (x0, y0) to (x1, y1) with room for n_fields point fields. */
+  dealii::DataOutBase::Patch<1, 2>
+  line_patch(double x0, double y0, double x1, double y1, unsigned int index, unsigned int n_fields);
+
+  /** Sets field `field` of a line cell to `value` at both ends. */
+  inline void
+  set_line_field(dealii::DataOutBase::Patch<1, 2> &patch, const unsigned int field, const double value)
+  {
+    patch.data(field, 0) = patch.data(field, 1) = static_cast<float>(value);
+  }
+
   /**
    * One snapshot of a series of line cells (joints, bars): writes
    * `<directory>/<stem>-NNNNN.vtu` (no date, so the same scene gives the same bytes),

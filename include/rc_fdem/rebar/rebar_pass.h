@@ -9,6 +9,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rc_fdem::rebar
@@ -132,6 +133,9 @@ namespace rc_fdem::rebar
     /** Axial force the bar joint carries (positive in tension), N. */
     double
     joint_axial_force(unsigned int j) const;
+    /** Unit bar direction at bar joint j: the mean of its two elements' directions. */
+    std::pair<double, double>
+    crossing_direction(unsigned int j) const;
 
     // current unit direction of every element (scratch of the last pass)
     std::vector<double> direction_x, direction_y;
