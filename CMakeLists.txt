@@ -15,7 +15,7 @@ find_package(benchmark QUIET)
 
 # Flags for our own code; deal.II adds its own through deal_ii_setup_target.
 set(RC_FDEM_OPTIMIZATION "-O3" CACHE STRING "Optimisation flag of our code (-O2 or -O3; both build warning-free)")
-set(RC_FDEM_CXX_FLAGS -Wall -Wextra ${RC_FDEM_OPTIMIZATION} -fno-math-errno)
+set(RC_FDEM_CXX_FLAGS -Wall -Wextra ${RC_FDEM_OPTIMIZATION} -fno-math-errno -ffp-contract=off)
 if(RC_FDEM_NATIVE)
   list(APPEND RC_FDEM_CXX_FLAGS -march=native)
 endif()

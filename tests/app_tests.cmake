@@ -174,3 +174,8 @@ set_tests_properties(app.determinism.contact PROPERTIES PROCESSORS 2 LABELS "det
 rc_app_test(determinism.rebar determinism check_determinism.cmake
             -DSCENE_DIR=${RC_APP_SCENES}/rebar_determinism "-DTHREAD_COUNTS=1|2")
 set_tests_properties(app.determinism.rebar PROPERTIES PROCESSORS 2 LABELS "determinism;rebar")
+# Output never changes the state: history every step, every 10 steps and every 100
+# steps (energy variants of every pass on those steps) give the same trajectory.
+rc_app_test(determinism.history_interval determinism check_output_invariance.cmake
+            -DSCENE_DIR=${RC_APP_SCENES}/rebar_determinism "-DHISTORY_INTERVALS=2e-5|1e-9|2e-6")
+set_tests_properties(app.determinism.history_interval PROPERTIES LABELS "determinism;stability")
