@@ -174,8 +174,9 @@ set_tests_properties(app.determinism.contact PROPERTIES PROCESSORS 2 LABELS "det
 rc_app_test(determinism.rebar determinism check_determinism.cmake
             -DSCENE_DIR=${RC_APP_SCENES}/rebar_determinism "-DTHREAD_COUNTS=1|2")
 set_tests_properties(app.determinism.rebar PROPERTIES PROCESSORS 2 LABELS "determinism;rebar")
-# Output never changes the state: history every step, every 10 steps and every 100
-# steps (energy variants of every pass on those steps) give the same trajectory.
+# Output never changes the state: history every step (the energy variant of every pass
+# on every step) and every ~200 steps give the same trajectory. With GCC's default
+# floating-point contraction (-ffp-contract=fast) the two differed in breaks.csv.
 rc_app_test(determinism.history_interval determinism check_output_invariance.cmake
-            -DSCENE_DIR=${RC_APP_SCENES}/rebar_determinism "-DHISTORY_INTERVALS=2e-5|1e-9|2e-6")
+            -DSCENE_DIR=${RC_APP_SCENES}/fracture_determinism "-DHISTORY_INTERVALS=2e-5|1e-9")
 set_tests_properties(app.determinism.history_interval PROPERTIES LABELS "determinism;stability")

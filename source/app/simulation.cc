@@ -229,6 +229,15 @@ namespace rc_fdem::app
         summary.dt_critical = m.critical.dt_critical;
 
         write_vtu(0.0);
+        // No node of a sound run moves faster than the impact and the waves it sends.
+        double speed_bound = 0.0;
+        {
+          double fastest_wave = 0.0;
+          for (const auto &mat : scene.materials)
+            fastest_wave = std::max(fastest_wave, std::sqrt(mat.young_modulus / mat.density));
+          const double initial_speed = find_state_extremes(m.triangles, m.state).largest_speed;
+          speed_bound = 10.0 * (initial_speed + fastest_wave);
+        }
         std::vector<double> probe_values(m.probes.size());
         energy::EnergyLedger ledger;
         const auto start = std::chrono::steady_clock::now();
@@ -251,13 +260,29 @@ namespace rc_fdem::app
                   std::max(summary.max_relative_residual, ledger.relative_residual());
                 summary.final_relative_residual = ledger.relative_residual();
                 if (!std::isfinite(ledger.residual()))
-                  throw RunError("the solution is no longer finite at t = " + seconds(ledger.time));
+                  throw RunError("the solution is no longer finite at t = " + seconds(ledger.time) +
+                                 solver.failure_site());
                 if (ledger.relative_residual() > scene.time.energy_residual_bound)
                   {
                     std::ostringstream msg;
                     msg << "the energy residual " << ledger.relative_residual()
                         << " of the largest energy exceeds 'Time/Energy residual bound' = "
-                        << scene.time.energy_residual_bound << " at t = " << seconds(ledger.time);
+                        << scene.time.energy_residual_bound << " at t = " << seconds(ledger.time)
+                        << solver.failure_site();
+                    throw RunError(msg.str());
+                  }
+                // Checked on history steps only (read-only: the state does not depend on it).
+                const StateExtremes extremes = solver.state_extremes();
+                if (extremes.n_inverted > 0 || !(extremes.largest_speed <= speed_bound))
+                  {
+                    std::ostringstream msg;
+                    msg << "at t = " << seconds(ledger.time) << " "
+                        << (extremes.n_inverted > 0 ?
+                              std::to_string(extremes.n_inverted) + " triangle(s) inverted" :
+                              "a node moves faster than the physical bound " +
+                                std::to_string(speed_bound) +
+                                " m/s (10 x (fastest initial speed + fastest wave speed))")
+                        << solver.failure_site();
                     throw RunError(msg.str());
                   }
                 if ((s / history_every) % std::max(1UL, n_steps / history_every / 10) == 0)

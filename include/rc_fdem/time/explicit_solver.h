@@ -6,7 +6,10 @@
 #include <rc_fdem/joints/elastic_bond_law.h>
 #include <rc_fdem/joints/joint_set.h>
 #include <rc_fdem/loading/constraint.h>
+#include <rc_fdem/time/failure_diagnosis.h>
 #include <rc_fdem/time/force_pass.h>
+
+#include <string>
 
 #include <vector>
 
@@ -76,6 +79,21 @@ namespace rc_fdem
     n_threads() const
     {
       return threads;
+    }
+
+    /** Fastest node, inverted triangles: checked on history steps (read-only). */
+    StateExtremes
+    state_extremes() const
+    {
+      return find_state_extremes(parts.triangles, parts.state);
+    }
+
+    /** Where a failing run failed: see describe_failure_site(). */
+    std::string
+    failure_site() const
+    {
+      return describe_failure_site(parts.triangles, parts.state, parts.reference_x,
+                                   parts.reference_y, parts.fracture_groups);
     }
 
   private:

@@ -1,0 +1,224 @@
+// ctest-labels: stability verification
+//
+// The hard-case suite (doc/verification_stability.md): scenes that push one thing to
+// its limit, each run through every pass the application builds, with the energy
+// checked every few steps. Every case asserts a finite state, no inverted triangle, no
+// node faster than a physical bound, and the energy residual under the bound stated
+// with the case; most assert a figure of their own as well.
+
+#include <gtest/gtest.h>
+
+#include "scene_fixture.h"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+using namespace rc_fdem;
+
+namespace
+{
+  struct CheckedRun
+  {
+    double               max_residual = 0.0; // largest relative energy residual seen
+    double               fastest      = 0.0; // largest nodal speed seen, m/s
+    unsigned int         inverted     = 0;   // largest count of inverted triangles seen
+    energy::EnergyLedger first, last;
+    unsigned long        steps = 0;
+  };
+
+  /** Runs the model to `end_time` at `safety` x dt_critical, checking every `every` steps. */
+  CheckedRun
+  run_checked(app::Model &m, const double end_time, const double safety,
+              const unsigned int every = 50, const unsigned int threads = 1)
+  {
+    std::vector<ForcePass *> passes;
+    ExplicitSolver solver(test_support::full_solver_parts(m, passes), safety * m.critical.dt_critical,
+                          threads);
+    CheckedRun r;
+    const auto n = static_cast<unsigned long>(std::ceil(end_time / solver.time_step()));
+    for (unsigned long s = 0; s < n; ++s)
+      {
+        if (s % every != 0 && s + 1 != n)
+          {
+            solver.step();
+            continue;
+          }
+        const energy::EnergyLedger ledger = solver.step_with_energy();
+        if (s == 0)
+          r.first = ledger;
+        r.last = ledger;
+        const StateExtremes x = solver.state_extremes();
+        r.fastest             = std::max(r.fastest, x.largest_speed);
+        r.inverted            = std::max(r.inverted, x.n_inverted);
+        if (!std::isfinite(ledger.residual()) || !std::isfinite(x.largest_speed))
+          {
+            ADD_FAILURE() << "not finite at t = " << ledger.time << solver.failure_site();
+            break;
+          }
+        r.max_residual = std::max(r.max_residual, ledger.relative_residual());
+      }
+    r.steps = solver.n_steps();
+    return r;
+  }
+
+  void
+  expect_sound(const CheckedRun &r, const double residual_bound, const double speed_bound)
+  {
+    EXPECT_LT(r.max_residual, residual_bound);
+    EXPECT_EQ(r.inverted, 0u);
+    EXPECT_LT(r.fastest, speed_bound);
+  }
+
+  const std::string concrete_material = R"(
+subsection Material concrete
+  set Density                 = 2400
+  set Young's modulus         = 30e9
+  set Poisson's ratio         = 0.2
+  set Fracture                = true
+  set Tensile strength        = 3e6
+  set Cohesion                = 6e6
+  set Fracture energy mode I  = 60
+  set Fracture energy mode II = 300
+  set Strain rate effect      = true
+  set Maximum strength factor = 1.5
+%EXTRA%end
+)";
+
+  std::string
+  with(std::string text, const std::string &key, const std::string &value)
+  {
+    const auto at = text.find(key);
+    if (at != std::string::npos)
+      text.replace(at, key.size(), value);
+    return text;
+  }
+
+  // A concrete bar stretched and squeezed by its initial velocity field: it fragments.
+  std::string
+  fragmenting_bar(const std::string &extra_material = "")
+  {
+    return with(R"(
+set Name      = bar
+set Materials = concrete
+set Bodies    = bar
+subsection Model
+  set Thickness = 0.05
+end
+)" + concrete_material +
+                  R"(
+subsection Body bar
+  set Material           = concrete
+  set Lower left corner  = 0, 0
+  set Upper right corner = 0.2, 0.04
+  set Element size       = 0.005
+  set Initial velocity   = 6*(2*x/0.2 - 1); -1*(2*y/0.04 - 1)
+end
+)",
+                "%EXTRA%", extra_material);
+  }
+} // namespace
+
+// A free square spinning through more than a full turn: the finite-strain triangle and
+// the joints' mid-line frame are objective, so a rigid rotation stores no energy and
+// breaks nothing; kinetic energy stays (no damping) to the residual.
+TEST(Stability, SpinningFragmentIsObjective)
+{
+  const double omega = 300.0; // rad/s; centrifugal stress about 0.1 MPa << f_t
+  std::ostringstream velocity;
+  velocity << -omega << "*(y - 0.05); " << omega << "*(x - 0.05)";
+  app::Model m = test_support::model_from_text(
+    with(with(R"(
+set Name      = spin
+set Materials = concrete
+set Bodies    = block
+subsection Model
+  set Thickness = 0.1
+end
+)" + concrete_material + R"(
+subsection Body block
+  set Material           = concrete
+  set Lower left corner  = 0, 0
+  set Upper right corner = 0.1, 0.1
+  set Element size       = 0.01
+  set Initial velocity   = %V%
+end
+)",
+              "%EXTRA%", ""),
+         "%V%", velocity.str()),
+    "spin");
+  const double turns = 1.2, end_time = turns * 2.0 * M_PI / omega;
+  const CheckedRun r = run_checked(m, end_time, 0.5, 100);
+  expect_sound(r, 1e-4, 50.0);
+  // rigid rotation: the kinetic energy is the initial one, no joint damaged
+  EXPECT_NEAR(r.last.kinetic / r.first.kinetic, 1.0, 1e-4);
+  unsigned int damaged = 0;
+  for (const auto &g : m.fracture_groups)
+    damaged += g.n_damaged() + g.broken.size();
+  EXPECT_EQ(damaged, 0u);
+  // it really turned: a corner came back near where it started after 1.2 turns
+  // (rotated by 0.2 turn = 72 degrees: the distance is 2 r sin(36 deg))
+  const double r0 = std::hypot(m.mesh.reference_x[0] - 0.05, m.mesh.reference_y[0] - 0.05);
+  const double moved = std::hypot(m.state.x[0] - m.mesh.reference_x[0], m.state.y[0] - m.mesh.reference_y[0]);
+  EXPECT_NEAR(moved, 2.0 * r0 * std::sin(0.2 * M_PI), 0.02 * r0);
+}
+
+// The fragmenting bar at 0.99 dt_critical: the bound on the time step holds with the
+// joints softening, breaking and their faces in contact.
+TEST(Stability, FragmentingBarAtNearlyCriticalStep)
+{
+  app::Model m = test_support::model_from_text(fragmenting_bar(), "bar099");
+  const CheckedRun r = run_checked(m, 4e-4, 0.99, 20);
+  expect_sound(r, 2e-3, 200.0);
+  EXPECT_GT(m.fracture_groups[0].broken.size(), 50u); // it did fragment
+}
+
+// Joint penalty 1000 E: a very stiff bond lowers dt_critical in proportion to
+// 1 / sqrt(p_n), and the run stays balanced at that step.
+TEST(Stability, StiffJointPenalty)
+{
+  app::Model m = test_support::model_from_text(
+    fragmenting_bar("  set Joint normal penalty     = 3e13\n  set Joint tangential penalty = 3e13\n"),
+    "stiff");
+  app::Model reference = test_support::model_from_text(fragmenting_bar(), "stiff_reference");
+  // p_n 100 x the default 10 E: dt_critical falls by sqrt(100) where the joints bound it;
+  // at the default the triangles and contact bound it a little lower (measured 8.35)
+  const double ratio = reference.critical.dt_critical / m.critical.dt_critical;
+  EXPECT_GT(ratio, 7.0);
+  EXPECT_LE(ratio, 10.0 + 1e-9);
+  const CheckedRun r = run_checked(m, 2e-4, 0.5, 50);
+  expect_sound(r, 2e-3, 200.0);
+}
+
+// A long run: 10^6 steps of a small vibrating block of intact concrete joints, with no
+// energy drift past the bound. Measured (doc/verification_stability.md): the residual
+// oscillates by about 4e-4 and drifts to 1.2e-3 over the 10^6 steps, mostly the
+// trapezoid work of the joints measured in their turning frame.
+TEST(Stability, MillionStepsWithoutDrift)
+{
+  app::Model m = test_support::model_from_text(with(R"(
+set Name      = long
+set Materials = concrete
+set Bodies    = block
+subsection Model
+  set Thickness = 0.05
+end
+)" + concrete_material + R"(
+subsection Body block
+  set Material           = concrete
+  set Lower left corner  = 0, 0
+  set Upper right corner = 0.04, 0.02
+  set Element size       = 0.01
+  set Initial velocity   = 0.2*(2*x/0.04 - 1); 0
+end
+)",
+                                                    "%EXTRA%", ""),
+                                               "long");
+  const double   dt = 0.5 * m.critical.dt_critical;
+  const CheckedRun r = run_checked(m, 1e6 * dt, 0.5, 1000);
+  EXPECT_GE(r.steps, 1000000ul);
+  expect_sound(r, 2e-3, 10.0);
+  EXPECT_EQ(m.fracture_groups[0].n_damaged(), 0u); // elastic throughout
+  // still vibrating with the energy it started with (no damping)
+  EXPECT_NEAR((r.last.kinetic + r.last.strain + r.last.bond) / r.first.kinetic, 1.0, 2e-3);
+}
