@@ -51,7 +51,7 @@ namespace rc_fdem::joints
     for (unsigned int j = 0; j < J.n_joints; ++j)
       {
         const ConcreteJointPoint &p0 = g.points[2 * j], &p1 = g.points[2 * j + 1];
-        if (leaves_the_loop(J, j, state.x.data(), state.y.data(), p0, p1))
+        if (is_removable(p0, p1))
           {
             const unsigned int a0 = J.node_a0[j], a1 = J.node_a1[j], b0 = J.node_b0[j], b1 = J.node_b1[j];
             g.broken.push_back({g.mesh_joint[j], a0, a1, b0, b1, time, step,

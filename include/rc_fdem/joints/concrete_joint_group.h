@@ -7,7 +7,6 @@
 #include <rc_fdem/joints/joint_set.h>
 #include <rc_fdem/time/nodal_state.h>
 
-#include <cmath>
 #include <string>
 #include <vector>
 
@@ -102,49 +101,7 @@ namespace rc_fdem::joints
   }
 
   /**
-   * cos 30 degrees: the largest turn of the two faces of a broken joint against each
-   * other that the joint's kinematics stand for. Its separations are taken in the frame
-   * of the faces' mid-line, whose normal is half the turn away from each face's own:
-   * fine for a crack whose faces stay nearly parallel, meaningless for a fragment that
-   * has rotated away (at 180 degrees the mid-line vanishes and the frame flips).
-   */
-  inline constexpr double broken_joint_largest_turn_cos = 0.86602540378443864676;
-
-  /**
-   * The faces of joint j no longer face each other: turned against each other by more
-   * than 30 degrees, or slid along each other by more than half the edge (the joint's
-   * point pairs then press points together that are not opposite). Positions x, y.
-   */
-  inline bool
-  faces_no_longer_facing(const JointSet &J, const unsigned int j, const double *x, const double *y,
-                         const ConcreteJointPoint &first, const ConcreteJointPoint &second) noexcept
-  {
-    const double ax = x[J.node_a1[j]] - x[J.node_a0[j]], ay = y[J.node_a1[j]] - y[J.node_a0[j]];
-    const double bx = x[J.node_b1[j]] - x[J.node_b0[j]], by = y[J.node_b1[j]] - y[J.node_b0[j]];
-    const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
-    if (!(ax * bx + ay * by > broken_joint_largest_turn_cos * std::sqrt(a2 * b2)))
-      return true;
-    const double quarter = 0.25 * a2; // (half the edge)^2
-    return first.sliding * first.sliding > quarter || second.sliding * second.sliding > quarter;
-  }
-
-  /**
-   * A joint leaves the loop, and contact takes its faces, once both points are broken
-   * and either its faces are apart along the whole edge (is_removable()) or they no
-   * longer face each other (faces_no_longer_facing()): contact handles any geometry,
-   * the joint only a crack (doc/theory/concrete_joint.md section 11).
-   */
-  inline bool
-  leaves_the_loop(const JointSet &J, const unsigned int j, const double *x, const double *y,
-                  const ConcreteJointPoint &first, const ConcreteJointPoint &second) noexcept
-  {
-    if (!is_broken(first.law) || !is_broken(second.law))
-      return false;
-    return is_removable(first, second) || faces_no_longer_facing(J, j, x, y, first, second);
-  }
-
-  /**
-   * Removes the joints that leave the loop (leaves_the_loop()) (stable order), records them in
+   * Removes the joints whose two points are broken and open (is_removable()) (stable order), records them in
    * `group.broken` with `time`, `step` and their current midpoint, and zeroes their
    * four edge slots so no stale force stays on the triangles. Serial. Returns the
    * number removed.

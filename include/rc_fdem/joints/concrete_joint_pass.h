@@ -233,7 +233,7 @@ namespace rc_fdem::joints
             point.normal_traction = sigma, point.shear_traction = tau;
           }
         result.work += work;
-        result.n_broken += leaves_the_loop(J, first + i, x, y, points[2 * i], points[2 * i + 1]);
+        result.n_broken += is_removable(points[2 * i], points[2 * i + 1]);
       }
   }
 
