@@ -444,3 +444,102 @@ TEST(FractureKernel, BrokenJointStaysWhileItsFacesCrossNearAnEnd)
   first.law.damage = 0.99;
   EXPECT_FALSE(joints::is_removable(first, second));
 }
+
+// The mechanism of the 600 kg blow-up (doc/verification_stability.md 3): a joint broken
+// under compression stays in the loop while one end is closed; its fragment then turned
+// about the joint until the faces were antiparallel. In the faces' mid-line frame the
+// mid-line vanishes there and its normal flips: the compression penalty acted on an
+// opening of -40 mm, 7.6e7 J in one step. A joint broken at both points measures its
+// separations in face A's frame, which cannot flip.
+TEST(FractureKernel, BrokenJointTurnedAboutItsEndMeasuresInFaceAFrame)
+{
+  OneJoint     j;
+  const double closed = -1e-6;
+  const double slip   = 5.0 * joints::shear_critical_slip(j.group->law, j.h);
+  for (int k = 1; k <= 400; ++k)
+    j.impose(closed, slip * k / 400);
+  ASSERT_TRUE(joints::is_broken(j.group->points[0].law) && joints::is_broken(j.group->points[1].law));
+  const auto        &J     = j.group->joints;
+  const unsigned int pivot = J.node_b0[0];
+  const double       px = j.x0[pivot], py = j.y0[pivot];
+  const double       L  = std::hypot(j.x0[J.node_a1[0]] - j.x0[J.node_a0[0]],
+                                     j.y0[J.node_a1[0]] - j.y0[J.node_a0[0]]);
+  // turn triangle B rigidly about its first joint end
+  const auto turn_b = [&](const double angle) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    for (const unsigned int i : j.side_b)
+      {
+        const double dx = j.x0[i] - px, dy = j.y0[i] - py;
+        j.model.state.x[i] = px + c * dx - s * dy;
+        j.model.state.y[i] = py + s * dx + c * dy;
+      }
+    j.group->pass(0, J.n_joints, *j.group, j.model.state, j.model.slots, 1e-7);
+  };
+  // the sense that closes the far end into A
+  turn_b(1e-3);
+  const double sign = j.group->points[1].opening < 0.0 ? 1.0 : -1.0;
+  // 5 degrees: the far Gauss point (1 - w1 of the way along) is pressed in by that much
+  const double angle = sign * 5.0 * M_PI / 180.0;
+  turn_b(angle);
+  const double far = (1.0 - joints::gauss_weight_first_end[1]) * L;
+  EXPECT_NEAR(j.group->points[1].opening, -far * std::sin(5.0 * M_PI / 180.0), 1e-3 * far);
+  const double kn = j.group->law.normal_penalty / j.h;
+  EXPECT_NEAR(j.group->points[1].normal_traction, kn * j.group->points[1].opening,
+              1e-9 * std::abs(kn * j.group->points[1].opening));
+  // 179 degrees, the other way (swung out): B lies along A's line beyond the pivot;
+  // in the mid-line frame this read an overlap of the order of L
+  turn_b(-sign * 179.0 * M_PI / 180.0);
+  for (unsigned int p = 0; p < 2; ++p)
+    {
+      EXPECT_LT(std::abs(j.group->points[p].opening), 0.02 * L);
+      EXPECT_TRUE(std::isfinite(j.group->points[p].normal_traction));
+    }
+  const auto f = j.force_on_a();
+  EXPECT_LT(std::hypot(f.first, f.second), kn * 0.02 * L * j.area);
+}
+
+// Broken and closed, the joint is the potential (area / 2) (p_n / h) o^2 / 2 per point,
+// o measured in face A's frame; its forces must be that potential's gradient, also with
+// the faces slid and turned (the couple of face A's turning frame included), or a
+// sliding, pressed crack does work the ledger does not see.
+TEST(FractureKernel, BrokenClosedJointForcesAreTheGradientOfItsEnergy)
+{
+  OneJoint     j;
+  const double slip = 5.0 * joints::shear_critical_slip(j.group->law, j.h);
+  for (int k = 1; k <= 400; ++k)
+    j.impose(-1e-6, slip * k / 400);
+  ASSERT_TRUE(joints::is_broken(j.group->points[0].law) && joints::is_broken(j.group->points[1].law));
+  // a general pose: B pressed in by different amounts at its ends and slid; A turned
+  const auto  &J = j.group->joints;
+  auto        &s = j.model.state;
+  const double L = std::hypot(j.x0[J.node_a1[0]] - j.x0[J.node_a0[0]], j.y0[J.node_a1[0]] - j.y0[J.node_a0[0]]);
+  s.x[J.node_b0[0]] += -3e-6 * j.nx + 0.2 * L * j.tx, s.y[J.node_b0[0]] += -3e-6 * j.ny + 0.2 * L * j.ty;
+  s.x[J.node_b1[0]] += -1e-6 * j.nx + 0.2 * L * j.tx, s.y[J.node_b1[0]] += -1e-6 * j.ny + 0.2 * L * j.ty;
+  s.x[J.node_a1[0]] += 2e-6 * j.nx, s.y[J.node_a1[0]] += 2e-6 * j.ny;
+  const auto energy = [&] {
+    return j.group->pass_with_energy(0, J.n_joints, *j.group, s, j.model.slots, 1e-7).recoverable;
+  };
+  energy();
+  const unsigned int nodes[4] = {J.node_a0[0], J.node_a1[0], J.node_b0[0], J.node_b1[0]};
+  const unsigned int slots[4] = {J.slot_a0[0], J.slot_a1[0], J.slot_b0[0], J.slot_b1[0]};
+  double fx[4], fy[4], largest = 0.0;
+  for (unsigned int k = 0; k < 4; ++k)
+    {
+      fx[k] = j.model.slots.fx[slots[k]], fy[k] = j.model.slots.fy[slots[k]];
+      largest = std::max({largest, std::abs(fx[k]), std::abs(fy[k])});
+    }
+  ASSERT_GT(largest, 0.0);
+  const double eps = 1e-9; // m, against openings of micrometres
+  for (unsigned int k = 0; k < 4; ++k)
+    for (double *coordinate : {&s.x[nodes[k]], &s.y[nodes[k]]})
+      {
+        const double keep = *coordinate;
+        *coordinate       = keep + eps;
+        const double up   = energy();
+        *coordinate       = keep - eps;
+        const double down = energy();
+        *coordinate       = keep;
+        const double force = coordinate == &s.x[nodes[k]] ? fx[k] : fy[k];
+        EXPECT_NEAR(force, -(up - down) / (2.0 * eps), 1e-4 * largest) << "node " << k;
+      }
+}
