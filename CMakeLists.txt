@@ -6,7 +6,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug or Release" FORCE)
 endif()
 deal_ii_initialize_cached_variables()
-project(rc_fdem LANGUAGES CXX)
+project(rc_fdem VERSION 0.1.0 LANGUAGES CXX)
 
 option(RC_FDEM_NATIVE "Tune the time-step kernels for this machine's processor (-march=native)" ON)
 find_package(OpenMP REQUIRED)
@@ -32,6 +32,26 @@ deal_ii_setup_target(rc_fdem_lib)
 target_compile_options(rc_fdem_lib PUBLIC ${RC_FDEM_CXX_FLAGS})
 target_link_libraries(rc_fdem_lib OpenMP::OpenMP_CXX)
 target_compile_definitions(rc_fdem_lib PUBLIC RC_FDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# `rc_fdem --version`: the version and the git commit at configure time (re-run cmake
+# to update it); only source/app/version.cc sees them.
+find_package(Git QUIET)
+set(RC_FDEM_GIT_COMMIT "")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE RC_FDEM_GIT_COMMIT
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_status)
+  if(NOT git_status EQUAL 0)
+    set(RC_FDEM_GIT_COMMIT "")
+  else()
+    execute_process(COMMAND ${GIT_EXECUTABLE} diff --quiet HEAD
+                    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} RESULT_VARIABLE git_dirty ERROR_QUIET)
+    if(NOT git_dirty EQUAL 0)
+      string(APPEND RC_FDEM_GIT_COMMIT "+changes")
+    endif()
+  endif()
+endif()
+set_source_files_properties(${CMAKE_SOURCE_DIR}/source/app/version.cc PROPERTIES COMPILE_DEFINITIONS
+  "RC_FDEM_VERSION=\"${PROJECT_VERSION}\";RC_FDEM_GIT_COMMIT=\"${RC_FDEM_GIT_COMMIT}\"")
 
 # ---------------------------------------------------------------- application
 add_executable(rc_fdem source/app/main.cc)

@@ -144,6 +144,13 @@ set_tests_properties(app.io.bar_outside PROPERTIES LABELS "io;rebar")
 
 # ------------------------------------------------------------------ io: output folder
 rc_app_test(io.preserve_output io preserve_output.cmake -DSCENE_DIR=${RC_APP_BAD})
+# Only folders rc_fdem wrote (marker .rc_fdem-output) are replaced; a lock keeps runs
+# apart (tests/scripts/output_folder.cmake describes each case).
+foreach(case user_file foreign_folder added_file trailing_slash dot scene_folder device
+             lock_held stale_lock rerun)
+  rc_app_test(io.output_folder.${case} io output_folder.cmake -DSCENE=${RC_APP_BAD}/valid.prm
+              -DCASE=${case})
+endforeach()
 
 # ------------------------------------------------------------------ elastic: regression
 # history.csv and the deterministic keys of summary.json against

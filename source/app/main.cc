@@ -1,23 +1,50 @@
 // rc_fdem: the application. Reads a scene file and runs it; see --help.
 #include <rc_fdem/app/scene.h>
 #include <rc_fdem/app/simulation.h>
+#include <rc_fdem/app/version.h>
 #include <rc_fdem/base/input_error.h>
 
+#include <deal.II/base/exceptions.h>
 #include <deal.II/base/multithread_info.h>
 
 #include <cstdlib>
 #include <iostream>
+#include <new>
+#include <sstream>
 #include <string>
 #include <thread>
 
 namespace
 {
   const char *usage =
-    "usage: rc_fdem [--threads N] SCENE.prm   run a scene\n"
+    "usage: rc_fdem [--threads N] [--progress S] SCENE.prm   run a scene\n"
     "       rc_fdem --validate SCENE.prm      check a scene, run nothing, write nothing\n"
     "       rc_fdem --print-parameters        every scene entry with its documentation\n"
+    "       rc_fdem --version                 the version and git commit of this build\n"
     "       rc_fdem --help                    this text\n"
+    "options: --threads N    threads to use (default: all cores)\n"
+    "         --progress S   seconds of wall time between progress lines (default 5; 0: every 16 steps)\n"
     "exit status: 0 done, 1 input error, 2 usage error, 3 the run failed\n";
+
+  // deal.II's message on one line, without its stack trace and source location.
+  std::string
+  short_message(const dealii::ExceptionBase &e)
+  {
+    std::ostringstream info;
+    e.print_info(info);
+    std::string line;
+    for (const char c : info.str())
+      if (c == '\n' || c == '\t' || c == ' ')
+        {
+          if (!line.empty() && line.back() != ' ')
+            line += ' ';
+        }
+      else
+        line += c;
+    while (!line.empty() && line.back() == ' ')
+      line.pop_back();
+    return line;
+  }
 }
 
 int
@@ -27,6 +54,7 @@ main(int argc, char **argv)
   std::string  scene_file;
   bool         validate_only = false;
   unsigned int n_threads     = std::max(1u, std::thread::hardware_concurrency());
+  double       progress_interval = 5.0; // s of wall time
   for (int i = 1; i < argc; ++i)
     {
       const std::string arg = argv[i];
@@ -40,8 +68,26 @@ main(int argc, char **argv)
           app::print_parameters(std::cout);
           return 0;
         }
+      if (arg == "--version")
+        {
+          std::cout << app::version_string() << '\n';
+          return 0;
+        }
       if (arg == "--validate")
         validate_only = true;
+      else if (arg == "--progress")
+        {
+          const std::string value = i + 1 < argc ? argv[++i] : "";
+          char             *end   = nullptr;
+          const double      s     = std::strtod(value.c_str(), &end);
+          if (value.empty() || *end != '\0' || !(s >= 0.0 && s <= 1e6))
+            {
+              std::cerr << "rc_fdem: error in command line, entry '--progress': '" << value
+                        << "' is not a number of seconds from 0 to 1e6\n";
+              return 2;
+            }
+          progress_interval = s;
+        }
       else if (arg == "--threads")
         {
           if (i + 1 >= argc)
@@ -82,12 +128,11 @@ main(int argc, char **argv)
   // Our kernels use OpenMP; keep deal.II's own task pool from competing for cores.
   dealii::MultithreadInfo::set_thread_limit(1);
 
-  std::string output_directory;
   try
     {
       const app::Scene scene = app::read_scene(scene_file);
-      output_directory       = scene.output.directory;
       app::Simulation  simulation(scene, n_threads);
+      simulation.set_progress_interval(progress_interval);
       if (validate_only)
         {
           const auto &m = simulation.model();
@@ -108,7 +153,17 @@ main(int argc, char **argv)
     {
       std::cerr << "rc_fdem: run failed: " << e.what()
                 << " (earlier results left as they were; this run's output is in "
-                << output_directory << ".failed)\n";
+                << e.output_folder << ")\n";
+      return 3;
+    }
+  catch (const dealii::ExceptionBase &e)
+    {
+      std::cerr << "rc_fdem: error: " << short_message(e) << '\n';
+      return 3;
+    }
+  catch (const std::bad_alloc &)
+    {
+      std::cerr << "rc_fdem: error: out of memory\n";
       return 3;
     }
   catch (const std::exception &e)

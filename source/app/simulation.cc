@@ -1,9 +1,12 @@
+#include <rc_fdem/app/effects_report.h>
 #include <rc_fdem/app/simulation.h>
+#include <rc_fdem/app/version.h>
 #include <rc_fdem/base/input_error.h>
 #include <rc_fdem/output/bar_vtu_writer.h>
 #include <rc_fdem/output/history_writer.h>
 #include <rc_fdem/output/joint_vtu_writer.h>
 #include <rc_fdem/output/output_directory.h>
+#include <rc_fdem/output/run_log.h>
 #include <rc_fdem/output/vtu_writer.h>
 #include <rc_fdem/time/explicit_solver.h>
 
@@ -86,15 +89,37 @@ namespace rc_fdem::app
         }
     }
 
+    // A JSON string's contents: quotes, backslashes and control characters escaped.
+    std::string
+    json_escaped(const std::string &text)
+    {
+      std::string out;
+      for (const char c : text)
+        if (c == '"' || c == '\\')
+          out += '\\', out += c;
+        else if (static_cast<unsigned char>(c) < 0x20)
+          {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+            out += buffer;
+          }
+        else
+          out += c;
+      return out;
+    }
+
+    // `reason` empty: the run finished; otherwise why it failed.
     void
     write_summary(const std::string &file, const Scene &scene, const RunSummary &s,
-                  const bool with_fracture)
+                  const bool with_fracture, const std::string &reason = "")
     {
       std::ofstream out(file);
+      out << "{\n  \"status\": \"" << (reason.empty() ? "finished" : "failed") << "\",\n";
+      if (!reason.empty())
+        out << "  \"reason\": \"" << json_escaped(reason) << "\",\n";
       const double  rate = s.wall_time > 0.0 ? s.n_triangles * double(s.n_steps) / s.wall_time : 0.0;
       char          buffer[2048];
       std::snprintf(buffer, sizeof buffer,
-                    "{\n"
                     "  \"scene\": \"%s\",\n"
                     "  \"triangles\": %u,\n"
                     "  \"joints\": %u,\n"
@@ -109,7 +134,7 @@ namespace rc_fdem::app
                     "  \"max_energy_residual\": %.6e,\n"
                     "  \"final_energy_residual\": %.6e%s\n"
                     "}\n",
-                    scene.name.c_str(), s.n_triangles, s.n_joints, s.n_steps, s.end_time, s.dt,
+                    json_escaped(scene.name).c_str(), s.n_triangles, s.n_joints, s.n_steps, s.end_time, s.dt,
                     s.dt_critical, s.dt / s.dt_critical, s.n_threads, s.wall_time, rate,
                     s.max_relative_residual, s.final_relative_residual,
                     with_fracture ? fracture_keys(s).c_str() : "");
@@ -120,6 +145,7 @@ namespace rc_fdem::app
   Simulation::Simulation(const Scene &scene, const unsigned int n_threads)
     : scene(scene)
     , n_threads(n_threads)
+    , folder(scene.output.directory, scene.file)
     , the_model(build_model(scene, n_threads))
   {
     const double dt_critical = the_model.critical.dt_critical;
@@ -139,8 +165,24 @@ namespace rc_fdem::app
   Simulation::run()
   {
     Model &m = the_model;
-    output::OutputDirectory folder(scene.output.directory);
-    folder.create();
+    folder.create(); // the lock; an InputError here leaves everything as it was
+    output::RunLog log(std::cout);
+    log.attach_file(folder.path() + "/log.txt");
+
+    const bool    with_fracture = !m.fracture_groups.empty();
+    RunSummary    summary;
+    summary.n_triangles = m.mesh.n_triangles;
+    summary.n_joints    = m.mesh.joints.size(); // elastic and concrete
+    summary.dt          = dt;
+    summary.dt_critical = m.critical.dt_critical;
+    energy::EnergyLedger ledger;
+    auto joint_counts = [&]() {
+      output::JointCounts c;
+      for (const auto &g : m.fracture_groups)
+        c.damaged += g.n_damaged(), c.broken += g.broken.size();
+      return c;
+    };
+    const auto start = std::chrono::steady_clock::now();
     try
       {
         std::filesystem::copy_file(scene.file, folder.path() + "/scene.prm",
@@ -153,6 +195,7 @@ namespace rc_fdem::app
                                m.mesh.reference_x, m.mesh.reference_y, m.damping, m.gravity,
                                m.gravity_x, m.gravity_y, &m.fracture_groups, passes, &m.loads},
                               dt, n_threads);
+        summary.n_threads = solver.n_threads();
 
         const unsigned long n_steps =
           static_cast<unsigned long>(std::ceil(scene.time.end_time / dt - 1e-9));
@@ -165,15 +208,22 @@ namespace rc_fdem::app
             std::max(1UL, static_cast<unsigned long>(std::llround(scene.output.vtu_interval / dt))) :
             n_steps;
 
-        std::cout << "rc_fdem: scene '" << scene.name << "': " << m.mesh.n_triangles
-                  << " triangles, " << m.mesh.joints.size() << " joints, " << m.mesh.n_nodes()
-                  << " nodes, " << solver.n_threads() << " thread(s)\n"
-                  << "  dt = " << seconds(dt) << ", dt_critical = " << seconds(m.critical.dt_critical)
-                  << ", dt / dt_critical = " << dt / m.critical.dt_critical << " (limited by "
-                  << (m.critical.limited_by_force_passes ? "contact or bars" :
-                      m.critical.limited_by_joint        ? "the joint penalty" :
-                                                           "the triangles")
-                  << ")\n  " << n_steps << " steps to t = " << seconds(n_steps * dt) << '\n';
+        {
+          std::ostringstream head;
+          head << app::version_string() << ": scene '" << scene.name << "' (" << scene.file
+               << "): " << m.mesh.n_triangles << " triangles, " << m.mesh.joints.size()
+               << " joints, " << m.mesh.n_nodes() << " nodes, " << solver.n_threads()
+               << " thread(s)\n"
+               << effects_report(scene, m) << "  dt = " << seconds(dt)
+               << ", dt_critical = " << seconds(m.critical.dt_critical)
+               << ", dt / dt_critical = " << dt / m.critical.dt_critical << " (limited by "
+               << (m.critical.limited_by_force_passes ? "contact or bars" :
+                   m.critical.limited_by_joint        ? "the joint penalty" :
+                                                        "the triangles")
+               << ")\n  " << n_steps << " steps to t = " << seconds(n_steps * dt)
+               << "; output in " << folder.final_path() << " (now " << folder.path() << ")";
+          log.print(head.str());
+        }
 
         std::vector<unsigned int> material_of_body;
         for (const auto &b : scene.bodies)
@@ -182,7 +232,6 @@ namespace rc_fdem::app
         std::vector<std::string> probe_names;
         for (const auto &p : m.probes)
           probe_names.push_back(p.name);
-        const bool with_fracture = !m.fracture_groups.empty();
         std::vector<std::string> pass_columns;
         for (const auto &p : m.force_passes)
           p->history_names(pass_columns);
@@ -214,25 +263,10 @@ namespace rc_fdem::app
           if (bar_vtu)
             bar_vtu->write(t, *m.rebar, m.state);
         };
-        auto joint_counts = [&]() {
-          output::JointCounts c;
-          for (const auto &g : m.fracture_groups)
-            c.damaged += g.n_damaged(), c.broken += g.broken.size();
-          return c;
-        };
-
-        RunSummary summary;
-        summary.n_triangles = m.mesh.n_triangles;
-        summary.n_joints    = m.mesh.joints.size(); // elastic and concrete
-        summary.n_threads   = solver.n_threads();
-        summary.dt          = dt;
-        summary.dt_critical = m.critical.dt_critical;
 
         write_vtu(0.0);
-        std::vector<double> probe_values(m.probes.size());
-        energy::EnergyLedger ledger;
-        const auto start = std::chrono::steady_clock::now();
-        double     wall_in_steps = 0.0;
+        std::vector<double>   probe_values(m.probes.size());
+        output::ProgressMeter progress(n_steps, dt, progress_interval);
         for (unsigned long s = 0; s < n_steps; ++s)
           {
             if (s % history_every == 0 || s + 1 == n_steps)
@@ -261,15 +295,24 @@ namespace rc_fdem::app
                     throw RunError(msg.str());
                   }
                 if ((s / history_every) % std::max(1UL, n_steps / history_every / 10) == 0)
-                  std::cout << "  t = " << seconds(ledger.time) << "  kinetic " << ledger.kinetic
-                            << " J  residual " << ledger.relative_residual() << '\n';
+                  {
+                    std::ostringstream row;
+                    row << "  t = " << seconds(ledger.time) << "  kinetic " << ledger.kinetic
+                        << " J  residual " << ledger.relative_residual();
+                    log.print(row.str());
+                  }
               }
             else
               solver.step();
+            summary.n_steps  = solver.n_steps();
+            summary.end_time = solver.time();
             if ((s + 1) % vtu_every == 0 && s + 1 != n_steps)
               write_vtu(solver.time());
+            if (progress.due(s + 1) && s + 1 != n_steps)
+              log.print(progress.line(s + 1, solver.time()));
           }
-        wall_in_steps = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double wall_in_steps =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         write_vtu(solver.time());
 
         summary.n_steps   = solver.n_steps();
@@ -283,27 +326,49 @@ namespace rc_fdem::app
             write_breaks(folder.path() + "/breaks.csv", m);
           }
         write_summary(folder.path() + "/summary.json", scene, summary, with_fracture);
-        std::cout << "  energy: kinetic " << ledger.kinetic << " J, strain " << ledger.strain
-                  << " J, bond " << ledger.bond << " J, viscous " << ledger.viscous
-                  << " J, fracture " << ledger.fracture << " J, force passes (contact, bars, interlock) stored "
-                  << ledger.other_stored << " J, dissipated " << ledger.other_dissipated
-                  << " J, external work " << ledger.external_work << " J, residual "
-                  << ledger.residual() << " J (" << ledger.relative_residual() << " of "
-                  << ledger.scale << " J)\n"
-                  << "  " << summary.n_steps << " steps in " << wall_in_steps << " s: "
-                  << summary.n_triangles * double(summary.n_steps) / wall_in_steps
-                  << " triangle-steps/s\n";
+        std::ostringstream tail;
+        tail << "  energy: kinetic " << ledger.kinetic << " J, strain " << ledger.strain
+             << " J, bond " << ledger.bond << " J, viscous " << ledger.viscous
+             << " J, fracture " << ledger.fracture << " J, force passes (contact, bars, interlock) stored "
+             << ledger.other_stored << " J, dissipated " << ledger.other_dissipated
+             << " J, external work " << ledger.external_work << " J, residual "
+             << ledger.residual() << " J (" << ledger.relative_residual() << " of "
+             << ledger.scale << " J)\n"
+             << "  " << summary.n_steps << " steps in " << wall_in_steps << " s: "
+             << summary.n_triangles * double(summary.n_steps) / wall_in_steps
+             << " triangle-steps/s";
         for (const auto &p : m.force_passes)
           if (const std::string line = p->report(); !line.empty())
-            std::cout << "  " << line << '\n';
+            tail << "\n  " << line;
+        tail << "\n  output in " << folder.final_path();
+        log.print(tail.str());
         folder.commit();
-        std::cout << "  output in " << folder.final_path() << '\n';
         return summary;
       }
-    catch (...)
+    catch (const std::exception &e)
       {
-        folder.abandon();
-        throw;
+        // The failed run's folder gets its own summary (with the reason) and the log.
+        summary.wall_time =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (with_fracture)
+          {
+            const auto c = joint_counts();
+            summary.n_damaged_joints = c.damaged, summary.n_broken_joints = c.broken;
+            summary.fracture_dissipation = ledger.fracture;
+          }
+        try
+          {
+            write_summary(folder.path() + "/summary.json", scene, summary, with_fracture, e.what());
+            log.print(std::string("  run failed: ") + e.what());
+          }
+        catch (const std::exception &)
+          {
+            // the reason is still reported by the caller
+          }
+        const std::string where = folder.abandon();
+        if (dynamic_cast<const InputError *>(&e))
+          throw;
+        throw RunError(e.what(), where);
       }
   }
 } // namespace rc_fdem::app

@@ -2,9 +2,11 @@
 
 #include <rc_fdem/app/model.h>
 #include <rc_fdem/app/scene.h>
+#include <rc_fdem/output/output_directory.h>
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace rc_fdem::app
 {
@@ -12,7 +14,13 @@ namespace rc_fdem::app
   class RunError : public std::runtime_error
   {
   public:
-    using std::runtime_error::runtime_error;
+    explicit RunError(const std::string &what, std::string output_folder = "")
+      : std::runtime_error(what)
+      , output_folder(std::move(output_folder))
+    {}
+
+    /** Where the failed run's files are ('<dir>.failed'); empty: not known yet. */
+    std::string output_folder;
   };
 
   /** Figures of a finished run, as written to summary.json. */
@@ -28,9 +36,11 @@ namespace rc_fdem::app
   };
 
   /**
-   * One run of a scene: builds the model (every input check happens here, before
-   * any file is written), then integrates to the end time, writing the VTU series,
-   * history.csv, summary.json and a copy of the scene into the output folder.
+   * One run of a scene: checks the output folder and builds the model (every input
+   * check happens here, before any file is written), then integrates to the end
+   * time, writing the VTU series, history.csv, summary.json, log.txt and a copy of
+   * the scene into the output folder (output::OutputDirectory: a failed run leaves
+   * earlier results alone and writes into '<dir>.failed').
    */
   class Simulation
   {
@@ -49,14 +59,27 @@ namespace rc_fdem::app
       return the_model;
     }
 
-    /** Runs to the end time; throws RunError, leaving earlier output intact. */
+    /** Seconds of wall time between progress lines (default 5; <= 0: every few steps). */
+    void
+    set_progress_interval(const double seconds)
+    {
+      progress_interval = seconds;
+    }
+
+    /**
+     * Runs to the end time; throws RunError (with the folder holding the failed run's
+     * files), leaving earlier output intact, or InputError if another run holds the
+     * output folder's lock.
+     */
     RunSummary
     run();
 
   private:
-    const Scene  &scene;
-    unsigned int  n_threads;
-    Model         the_model;
-    double        dt;
+    const Scene            &scene;
+    unsigned int            n_threads;
+    output::OutputDirectory folder; // checked before the model is built
+    Model                   the_model;
+    double                  dt;
+    double                  progress_interval = 5.0;
   };
 } // namespace rc_fdem::app

@@ -1,0 +1,111 @@
+#include <rc_fdem/app/effects_report.h>
+#include <rc_fdem/contact/contact_pass.h>
+
+#include <cstdarg>
+#include <cstdio>
+#include <string>
+
+namespace rc_fdem::app
+{
+  namespace
+  {
+    std::string
+    format(const char *pattern, ...) __attribute__((format(printf, 1, 2)));
+
+    std::string
+    format(const char *pattern, ...)
+    {
+      char    buffer[512];
+      va_list args;
+      va_start(args, pattern);
+      std::vsnprintf(buffer, sizeof buffer, pattern, args);
+      va_end(args);
+      return buffer;
+    }
+
+    const char *
+    role_name(const BodyRole role)
+    {
+      switch (role)
+        {
+          case BodyRole::drop_weight:
+            return "drop-weight";
+          case BodyRole::impact_plate:
+            return "impact plate";
+          case BodyRole::support:
+            return "support, fixed";
+          case BodyRole::hold_down:
+            return "hold-down, fixed";
+          default:
+            return "deformable";
+        }
+    }
+  } // namespace
+
+  std::string
+  effects_report(const Scene &scene, const Model &model)
+  {
+    std::string out = "  effects switched on:\n";
+    out += format("    elastic triangles, %s, thickness %g m:\n",
+                  scene.plane == material::PlaneModel::plane_strain ? "plane strain" : "plane stress",
+                  scene.thickness);
+    for (const auto &b : scene.bodies)
+      {
+        const auto &m = scene.materials[b.material];
+        out += format("      body %s: %s, material %s (E = %.4g Pa, nu = %g, density %g kg/m^3)%s\n",
+                      b.name.c_str(), role_name(b.role), m.name.c_str(), m.young_modulus,
+                      m.poisson_ratio, m.density,
+                      b.mass > 0.0 ? format(", mass %g kg", b.mass).c_str() : "");
+      }
+    for (const auto &m : scene.materials)
+      if (m.viscous_damping > 0.0)
+        out += format("    viscous damping: %s %g Pa s\n", m.name.c_str(), m.viscous_damping);
+    if (scene.gravity)
+      out += format("    gravity: (%g, %g) m/s^2\n", scene.gravity_x, scene.gravity_y);
+    for (unsigned int i = 0; i < scene.materials.size(); ++i)
+      {
+        const auto &f = scene.fracture[i];
+        if (!f.enabled)
+          continue;
+        out += format("    fracture of %s: tensile strength %.4g Pa, cohesion %.4g Pa, friction %g, "
+                      "G_I %g J/m^2, G_II %g J/m^2%s%s",
+                      scene.materials[i].name.c_str(), f.tensile_strength, f.cohesion,
+                      f.friction_coefficient, f.fracture_energy_mode_I, f.fracture_energy_mode_II,
+                      f.shear_softening ? "" : ", no shear softening",
+                      f.cyclic ? format(", cyclic (reload ratio %g)", f.reload_stiffness_ratio).c_str() : "");
+        if (f.strain_rate_effect)
+          out += format("; rate effect (f'c %.4g Pa, factor up to %g)", f.compressive_strength,
+                        f.max_strength_factor);
+        if (f.aggregate_interlock)
+          out += format("; aggregate interlock (aggregate %g m)", f.aggregate_size);
+        out += '\n';
+      }
+    bool contact = false;
+    for (const auto &p : model.force_passes)
+      contact = contact || dynamic_cast<const contact::ContactPass *>(p.get()) != nullptr;
+    if (contact)
+      out += format("    contact: normal penalty %s, friction coefficient %g%s\n",
+                    scene.contact.normal_penalty > 0.0 ?
+                      format("%.4g Pa", scene.contact.normal_penalty).c_str() :
+                      "from the smaller Young's modulus of each pair",
+                    scene.contact.friction_coefficient,
+                    scene.contact.friction_coefficient > 0.0 ? " (Coulomb friction)" : " (no friction)");
+    if (!scene.reinforcement.empty())
+      {
+        out += format("    bars: %zu line(s) of", scene.reinforcement.bars.size());
+        for (const auto &b : scene.reinforcement.bars)
+          out += format(" %s (%u x %g mm, %s%s)%s", b.name.c_str(), b.count, b.diameter * 1e3,
+                        scene.reinforcement.steels[b.steel].name.c_str(),
+                        b.copies > 1 ? format(", %u copies", b.copies).c_str() : "",
+                        &b == &scene.reinforcement.bars.back() ? "" : ",");
+        out += "; steels";
+        for (const auto &s : scene.reinforcement.steels)
+          out += format(" %s (E %.4g Pa, f_y %.4g Pa, f_u %.4g Pa)", s.name.c_str(),
+                        s.law.elastic_modulus, s.law.yield_stress, s.law.ultimate_stress);
+        out += '\n';
+      }
+    if (!model.constraints.empty())
+      out += format("    %zu constraint(s), %zu probe(s)\n", model.constraints.size(), model.probes.size());
+    return out;
+  }
+} // namespace rc_fdem::app
