@@ -57,6 +57,7 @@ endfunction()
 
 # ------------------------------------------------------------------ cli
 rc_app_test(cli.help cli check_cli.cmake -DMODE=help)
+rc_app_test(cli.version cli check_cli.cmake -DMODE=version)
 rc_app_test(cli.print_parameters cli check_cli.cmake -DMODE=print_parameters)
 rc_app_test(cli.validate cli check_cli.cmake -DMODE=validate -DSCENE=${RC_APP_BAD}/valid.prm
             [[-DEXPECT_REGEX=is valid: 16 triangles, 18 joints, dt = 1\.03[0-9]*e-06 s, dt / dt_critical = 0\.5]])
@@ -151,6 +152,13 @@ foreach(case user_file foreign_folder added_file trailing_slash dot scene_folder
   rc_app_test(io.output_folder.${case} io output_folder.cmake -DSCENE=${RC_APP_BAD}/valid.prm
               -DCASE=${case})
 endforeach()
+
+# What a run prints (version, effects, progress, log.txt), that it never changes the
+# results, and that a killed run keeps its log and frees the folder for the next run.
+rc_app_test(io.log_and_progress io check_log.cmake -DSCENE_DIR=${RC_APP_SCENES}/contact_determinism
+            -DMODE=invariance)
+rc_app_test(io.killed_run io check_log.cmake -DSCENE_DIR=${RC_APP_SCENES}/rebar_determinism
+            -DMODE=killed)
 
 # ------------------------------------------------------------------ elastic: regression
 # history.csv and the deterministic keys of summary.json against

@@ -5,6 +5,8 @@
 #
 # MODE help             --help exits 0 and prints the usage (every option, the exit
 #                       statuses) on stdout, nothing on stderr.
+# MODE version          --version exits 0 and prints "rc_fdem <version>", with the git
+#                       commit when the build was configured in a git work tree.
 # MODE print_parameters --print-parameters exits 0 and prints every subsection and
 #                       key entries with their documentation.
 # MODE validate         --validate SCENE exits 0, prints the triangle and joint
@@ -21,8 +23,14 @@ rc_fresh_dir("${run_dir}")
 if(MODE STREQUAL "help")
   rc_run(r "${run_dir}" --help)
   rc_expect_status(r 0)
-  rc_expect_match(stdout "${r_stdout}" "^usage: rc_fdem" "--threads N" "--validate SCENE"
+  rc_expect_match(stdout "${r_stdout}" "^usage: rc_fdem" "--threads N" "--validate SCENE" "--version" "--progress S"
                   "--print-parameters" "--help" "exit status: 0 done, 1 input error, 2 usage error, 3")
+  rc_expect_match(stderr "${r_stderr}" "^$")
+
+elseif(MODE STREQUAL "version")
+  rc_run(r "${run_dir}" --version)
+  rc_expect_status(r 0)
+  rc_expect_match(stdout "${r_stdout}" "^rc_fdem [0-9]+\\.[0-9]+\\.[0-9]+( \\(git [0-9a-f]+(\\+changes)?\\))?\n$")
   rc_expect_match(stderr "${r_stderr}" "^$")
 
 elseif(MODE STREQUAL "print_parameters")
