@@ -143,6 +143,33 @@ rc_app_refused(io.bar_outside io 1 bar_outside.prm ""
                [[entry 'Bar main/Start point, End point': rebar 'main' leaves the concrete at \(0\.2, 0\.03\)]])
 set_tests_properties(app.io.bar_outside PROPERTIES LABELS "io;rebar")
 
+# Values no scene can mean, and malformed expressions and meshes: exit 1 naming the
+# entry, no stack trace (expect_failure.cmake: exactly one line on stderr).
+rc_app_refused(io.initial_velocity_inf io 1 initial_velocity_inf.prm ""
+               [[entry 'Body block/Initial velocity': 'inf; -8' is not two expressions of x, y separated by ';': .*Unexpected token "inf"]])
+rc_app_refused(io.initial_velocity_syntax io 1 initial_velocity_syntax.prm ""
+               [[entry 'Body block/Initial velocity': '0; -8\*' is not two expressions of x, y separated by ';': .*Unexpected end of expression]])
+rc_app_refused(io.initial_velocity_not_finite io 1 initial_velocity_not_finite.prm ""
+               [[entry 'Body block/Initial velocity': '1/x; 0' gives \([^)]*\) m/s at \(0 [-0-9.e]+\), which is not finite]])
+rc_app_refused(io.initial_velocity_too_fast io 1 initial_velocity_too_fast.prm ""
+               [[entry 'Body block/Initial velocity': '0; -8000' gives \(0, -8000\) m/s at \([^)]*\): faster than the dilatational wave of concrete \([0-9]+ m/s\)]])
+rc_app_refused(io.absurd_value io 1 absurd_value.prm ""
+               [[entry 'Material concrete/Young's modulus': '1e300' is no plausible value]])
+rc_app_refused(io.element_size_huge io 1 element_size_huge.prm ""
+               [[entry 'Body block/Element size': '1e300' is no plausible value]])
+rc_app_refused(io.element_size_larger_than_body io 1 element_size_larger_than_body.prm ""
+               [[entry 'Body block/Element size': 50 m is larger than the rectangle itself \(0\.2 x 0\.1 m\)]])
+rc_app_refused(io.element_size_tiny io 1 element_size_tiny.prm ""
+               [[entry 'Body block/Element size': 1e-05 m would make 4e\+08 triangles in this body \(2 x 20000 x 10000\), more than 'Model/Maximum triangles' = 2e\+06]])
+rc_app_refused(io.too_many_steps io 1 too_many_steps.prm ""
+               [[entry 'Time/End time': t = 2e\+05 s at dt = 1\.033e-06 s takes [0-9.e+]+ steps, more than 1e\+09]])
+rc_app_refused(io.gmsh_format41 io 1 gmsh_format41.prm ""
+               [[entry 'Body block/Mesh file': cannot read mesh '[^']*/meshes/format41\.msh': line 2: the file is in Gmsh format 4\.1; rc_fdem reads format 2\.2]])
+rc_app_refused(io.gmsh_nan_node io 1 gmsh_nan_node.prm ""
+               [[entry 'Body block/Mesh file': cannot read mesh '[^']*/meshes/nan_node\.msh': line 8: node 3: 'nan' is not a finite coordinate]])
+rc_app_refused(io.gmsh_missing_node io 1 gmsh_missing_node.prm ""
+               [[entry 'Body block/Mesh file': cannot read mesh '[^']*/meshes/missing_node\.msh': line 17: element 4 names node 7, which \$Nodes does not list]])
+
 # ------------------------------------------------------------------ io: output folder
 rc_app_test(io.preserve_output io preserve_output.cmake -DSCENE_DIR=${RC_APP_BAD})
 # Only folders rc_fdem wrote (marker .rc_fdem-output) are replaced; a lock keeps runs

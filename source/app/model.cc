@@ -7,6 +7,7 @@
 #include <deal.II/base/function_parser.h>
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace rc_fdem::app
@@ -237,12 +238,29 @@ namespace rc_fdem::app
         {
           dealii::FunctionParser<2> velocity(2);
           velocity.initialize("x,y", scene.bodies[b].initial_velocity, {{"pi", M_PI}});
+          const auto  &body  = scene.bodies[b];
+          const double wave  = scene.materials[body.material].dilatational_wave_speed(scene.plane);
+          const std::string entry = "Body " + body.name + "/Initial velocity";
           for (unsigned int i = 0; i < model.mesh.n_nodes(); ++i)
             if (model.mesh.triangle_body[i % model.mesh.n_triangles] == b)
               {
                 const dealii::Point<2> p(model.mesh.reference_x[i], model.mesh.reference_y[i]);
                 model.state.vx[i] = velocity.value(p, 0);
                 model.state.vy[i] = velocity.value(p, 1);
+                const double speed = std::hypot(model.state.vx[i], model.state.vy[i]);
+                if (std::isfinite(speed) && speed <= wave)
+                  continue;
+                std::ostringstream where;
+                where << "'" << body.initial_velocity << "' gives (" << model.state.vx[i] << ", "
+                      << model.state.vy[i] << ") m/s at (" << p << ")";
+                if (!std::isfinite(speed))
+                  throw InputError(scene.file, entry, where.str() + ", which is not finite");
+                // Faster than the material's own waves, the model cannot mean anything.
+                throw InputError(scene.file, entry,
+                                 where.str() + ": faster than the dilatational wave of " +
+                                   scene.materials[body.material].name + " (" +
+                                   std::to_string(int(std::round(wave))) +
+                                   " m/s), beyond what the model can represent");
               }
         }
     }

@@ -1,11 +1,19 @@
-#include <rc_fdem/app/scene.h>
+#include <rc_fdem/app/gmsh_check.h>
 #include <rc_fdem/app/name_lists.h>
+#include <rc_fdem/app/scene.h>
 #include <rc_fdem/base/input_error.h>
 
 #include <deal.II/base/function_parser.h>
 
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <ostream>
 #include <sstream>
 
@@ -46,6 +54,10 @@ namespace rc_fdem::app
                         "Out-of-plane thickness (the beam width) [m].");
       prm.declare_entry("Gravity", "false", Patterns::Bool(),
                         "Switch gravity on. Off, the time step runs no gravity instructions.");
+      prm.declare_entry("Maximum triangles", "2e6", Patterns::Double(1.0),
+                        "Largest number of triangles the scene may make, checked before "
+                        "meshing (an element size given in mm instead of m would otherwise "
+                        "fill the memory) [-].");
       prm.declare_entry("Gravitational acceleration", "0, -9.81",
                         Patterns::List(Patterns::Double(), 2, 2, ","),
                         "Acceleration of gravity x, y [m/s^2].");
@@ -133,6 +145,165 @@ namespace rc_fdem::app
         }
     }
 
+    // Keeps std::cerr quiet while alive: deal.II's FunctionParser prints muparser's
+    // report there before it throws; the InputError says it in one line instead.
+    class SilencedCerr
+    {
+    public:
+      SilencedCerr()
+        : old(std::cerr.rdbuf(swallowed.rdbuf()))
+      {}
+      ~SilencedCerr()
+      {
+        std::cerr.rdbuf(old);
+      }
+
+    private:
+      std::ostringstream swallowed;
+      std::streambuf    *old;
+    };
+
+    // Parses and evaluates the initial velocity once: deal.II compiles the expressions
+    // only at the first evaluation, so a syntax error would otherwise surface in the
+    // middle of building the model.
+    void
+    check_velocity_expression(const std::string &expression, const std::string &file,
+                              const std::string &entry)
+    {
+      const std::string what =
+        "'" + expression + "' is not two expressions of x, y separated by ';': ";
+      try
+        {
+          SilencedCerr              quiet;
+          dealii::FunctionParser<2> velocity(2);
+          velocity.initialize("x,y", expression, {{"pi", M_PI}});
+          velocity.value(dealii::Point<2>(0.0, 0.0), 0);
+          velocity.value(dealii::Point<2>(0.0, 0.0), 1);
+        }
+      catch (const dealii::ExceptionBase &e)
+        {
+          throw InputError(file, entry, what + parse_error_text(e));
+        }
+      catch (const std::exception &e)
+        {
+          throw InputError(file, entry, what + e.what());
+        }
+    }
+
+    // ParameterHandler's tree names: every character but [a-zA-Z0-9] is '_' + 2 hex digits.
+    std::string
+    demangled(const std::string &name)
+    {
+      std::string out;
+      for (std::size_t i = 0; i < name.size(); ++i)
+        if (name[i] == '_' && i + 2 < name.size() && std::isxdigit(name[i + 1]) &&
+            std::isxdigit(name[i + 2]))
+          {
+            out += static_cast<char>(std::strtol(name.substr(i + 1, 2).c_str(), nullptr, 16));
+            i += 2;
+          }
+        else
+          out += name[i];
+      return out;
+    }
+
+    // The largest magnitude a number in a scene may have: far above every physical value
+    // in SI units (penalties ~1e12 Pa), far below where products overflow.
+    constexpr double largest_plausible = 1e16;
+
+    void
+    check_numbers(const boost::property_tree::ptree &node, const std::string &path,
+                  const std::string &file)
+    {
+      for (const auto &[key, child] : node)
+        {
+          const std::string name = path + demangled(key);
+          if (child.count("value") == 0 || child.count("pattern_description") == 0)
+            {
+              check_numbers(child, name + "/", file);
+              continue;
+            }
+          if (child.get<std::string>("pattern_description").find("[Double") == std::string::npos)
+            continue;
+          const std::string value = child.get<std::string>("value");
+          std::stringstream items(value);
+          for (std::string item; std::getline(items, item, ',');)
+            {
+              const double x = std::strtod(item.c_str(), nullptr);
+              if (!std::isfinite(x) || std::abs(x) > largest_plausible)
+                {
+                  std::ostringstream problem;
+                  problem << "'" << value << "' is no plausible value: " << x
+                          << " is beyond any physical quantity of a scene (the largest "
+                             "magnitude accepted is "
+                          << largest_plausible << ")";
+                  throw InputError(file, name, problem.str());
+                }
+            }
+        }
+    }
+
+    // Every number of every entry: finite and of a size that can mean something.
+    void
+    check_numbers(const ParameterHandler &prm, const std::string &file)
+    {
+      std::stringstream json;
+      prm.print_parameters(json, ParameterHandler::JSON);
+      boost::property_tree::ptree tree;
+      boost::property_tree::read_json(json, tree);
+      check_numbers(tree, "", file);
+    }
+
+    std::string
+    number(const double x)
+    {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    }
+
+    /**
+     * The triangles the bodies will make, counted before meshing, against 'Model/Maximum
+     * triangles'; a rectangle whose element size exceeds the rectangle itself is a
+     * slip of units. Gmsh bodies: their triangles, counted by check_gmsh_file.
+     */
+    void
+    check_triangle_count(const Scene &scene, const std::vector<double> &gmsh_triangles)
+    {
+      double total = 0.0;
+      for (unsigned int b = 0; b < scene.bodies.size(); ++b)
+        {
+          const auto       &m     = scene.bodies[b].mesh;
+          const std::string entry = "Body " + scene.bodies[b].name + "/Element size";
+          double            n     = gmsh_triangles[b];
+          if (m.kind == mesh::BodyMeshSource::Kind::rectangle)
+            {
+              const double w = m.upper_right[0] - m.lower_left[0];
+              const double h = m.upper_right[1] - m.lower_left[1];
+              if (m.element_size > std::max(w, h))
+                throw InputError(scene.file, entry,
+                                 number(m.element_size) + " m is larger than the rectangle itself (" +
+                                   number(w) + " x " + number(h) + " m): at most " +
+                                   number(std::max(w, h)) + " m (a size in mm instead of m?)");
+              const double nx = std::ceil(w / m.element_size - 1e-9);
+              const double ny = std::ceil(h / m.element_size - 1e-9);
+              n               = 2.0 * nx * ny;
+              if (n > scene.max_triangles)
+                throw InputError(scene.file, entry,
+                                 number(m.element_size) + " m would make " + number(n) +
+                                   " triangles in this body (2 x " + number(nx) + " x " + number(ny) +
+                                   "), more than 'Model/Maximum triangles' = " +
+                                   number(scene.max_triangles) + "; use a larger element size or raise that entry");
+            }
+          total += n;
+          if (total > scene.max_triangles)
+            throw InputError(scene.file, m.kind == mesh::BodyMeshSource::Kind::rectangle ? entry :
+                                                     "Body " + scene.bodies[b].name + "/Mesh file",
+                             "the bodies up to this one would make " + number(total) +
+                               " triangles, more than 'Model/Maximum triangles' = " +
+                               number(scene.max_triangles));
+        }
+    }
   } // namespace
 
   void
@@ -214,6 +385,7 @@ namespace rc_fdem::app
       }
     declare_reinforcement_sections(prm, rebar_names);
     parse_file(prm, file, false);
+    check_numbers(prm, file);
 
     scene.name = prm.get("Name");
     if (scene.name.empty() || scene.name.find('/') != std::string::npos)
@@ -225,7 +397,8 @@ namespace rc_fdem::app
     scene.thickness = prm.get_double("Thickness");
     if (scene.thickness <= 0.0)
       throw InputError(file, "Model/Thickness", "must be positive");
-    scene.gravity = prm.get_bool("Gravity");
+    scene.gravity       = prm.get_bool("Gravity");
+    scene.max_triangles = prm.get_double("Maximum triangles");
     {
       const auto g = dealii::Utilities::string_to_double(split_list(prm.get("Gravitational acceleration")));
       scene.gravity_x = g[0], scene.gravity_y = g[1];
@@ -267,6 +440,7 @@ namespace rc_fdem::app
         scene.fracture.push_back(fracture);
         prm.leave_subsection();
       }
+    std::vector<double> gmsh_triangles; // per body; 0 for rectangles
     for (const auto &n : body_names)
       {
         const std::string section = "Body " + n;
@@ -280,17 +454,7 @@ namespace rc_fdem::app
                            "'" + material + "' is not one of the materials listed in 'Materials'");
         body.material         = it - material_names.begin();
         body.initial_velocity = prm.get("Initial velocity");
-        try
-          {
-            dealii::FunctionParser<2> velocity(2);
-            velocity.initialize("x,y", body.initial_velocity, {{"pi", M_PI}});
-          }
-        catch (const dealii::ExceptionBase &e)
-          {
-            throw InputError(file, section + "/Initial velocity",
-                             "'" + body.initial_velocity + "' is not two expressions of x, y "
-                             "separated by ';': " + parse_error_text(e));
-          }
+        check_velocity_expression(body.initial_velocity, file, section + "/Initial velocity");
         const std::string role = prm.get("Role");
         body.role = role == "drop-weight"  ? BodyRole::drop_weight :
                     role == "impact plate" ? BodyRole::impact_plate :
@@ -304,9 +468,13 @@ namespace rc_fdem::app
           throw InputError(file, section + "/Mass",
                            "a " + role + " is fixed in space; a mass means nothing for it");
         body.mesh.parse_parameters(prm, file, scene.directory, section);
+        gmsh_triangles.push_back(body.mesh.kind == mesh::BodyMeshSource::Kind::gmsh ?
+                                   check_gmsh_file(body.mesh.file, file, section + "/Mesh file") :
+                                   0.0);
         scene.bodies.push_back(body);
         prm.leave_subsection();
       }
+    check_triangle_count(scene, gmsh_triangles);
     for (const auto &n : constraint_names)
       {
         const std::string section = "Constraint " + n;

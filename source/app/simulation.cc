@@ -25,6 +25,10 @@ namespace rc_fdem::app
 {
   namespace
   {
+    // More steps than any run can make in reasonable time (1e9 steps of a 10 000-triangle
+    // scene are about a week on one core).
+    constexpr double max_steps = 1e9;
+
     std::string
     seconds(const double value)
     {
@@ -159,6 +163,20 @@ namespace rc_fdem::app
       }
     else
       dt = scene.time.safety_factor * dt_critical;
+    // what makes dt absurd (a value past the plausible, a mesh of a zero-area body)
+    // shows here, before the run
+    if (!(std::isfinite(dt) && dt > 0.0))
+      throw InputError(scene.file, "Time/Time step",
+                       "the time step is " + seconds(dt) + " (dt_critical = " + seconds(dt_critical) +
+                         "): a material constant, bar or contact entry has an impossible value");
+    if (const double n_steps = scene.time.end_time / dt; n_steps > max_steps)
+      {
+        std::ostringstream problem;
+        problem << "t = " << seconds(scene.time.end_time) << " at dt = " << seconds(dt) << " takes "
+                << n_steps << " steps, more than " << max_steps
+                << " (check the material constants, which set dt_critical)";
+        throw InputError(scene.file, "Time/End time", problem.str());
+      }
   }
 
   RunSummary

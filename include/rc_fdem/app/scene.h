@@ -82,6 +82,7 @@ namespace rc_fdem::app
     double               thickness = 1.0; // m
     bool                 gravity   = false;
     double               gravity_x = 0.0, gravity_y = -9.81; // m/s^2
+    double               max_triangles = 2e6; // cap on the triangle count, checked before meshing
 
     std::vector<material::ElasticMaterial> materials;
     std::vector<material::ConcreteFracture> fracture; // per material, same order
