@@ -33,7 +33,7 @@ target_compile_options(rc_fdem_lib PUBLIC ${RC_FDEM_CXX_FLAGS})
 target_link_libraries(rc_fdem_lib OpenMP::OpenMP_CXX)
 target_compile_definitions(rc_fdem_lib PUBLIC RC_FDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # `rc_fdem --version`: the version and the git commit at configure time (re-run cmake
-# to update it); only source/app/version.cc sees them.
+# to update it); only source/app/version.cc includes them.
 find_package(Git QUIET)
 set(RC_FDEM_GIT_COMMIT "")
 if(GIT_FOUND)
@@ -50,8 +50,13 @@ if(GIT_FOUND)
     endif()
   endif()
 endif()
-set_source_files_properties(${CMAKE_SOURCE_DIR}/source/app/version.cc PROPERTIES COMPILE_DEFINITIONS
-  "RC_FDEM_VERSION=\"${PROJECT_VERSION}\";RC_FDEM_GIT_COMMIT=\"${RC_FDEM_GIT_COMMIT}\"")
+# a generated header (rewritten only when its text changes), so that a new commit
+# rebuilds source/app/version.cc alone
+file(WRITE ${CMAKE_BINARY_DIR}/generated/rc_fdem_version.h.new
+     "#define RC_FDEM_VERSION \"${PROJECT_VERSION}\"\n#define RC_FDEM_GIT_COMMIT \"${RC_FDEM_GIT_COMMIT}\"\n")
+configure_file(${CMAKE_BINARY_DIR}/generated/rc_fdem_version.h.new
+               ${CMAKE_BINARY_DIR}/generated/rc_fdem_version.h COPYONLY)
+target_include_directories(rc_fdem_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 # ---------------------------------------------------------------- application
 add_executable(rc_fdem source/app/main.cc)

@@ -71,6 +71,8 @@ rc_app_test(cli.validate_ss1a cli check_cli.cmake -DMODE=validate
 rc_app_test(cli.validate_ss3a cli check_cli.cmake -DMODE=validate
             -DSCENE=${CMAKE_CURRENT_LIST_DIR}/../parameters/ss3a.prm
             [[-DEXPECT_REGEX=is valid: 6824 triangles, 9975 joints,]])
+rc_app_test(cli.validate_touching cli check_cli.cmake -DMODE=validate -DSCENE=${RC_APP_BAD}/valid_touching.prm
+            [[-DEXPECT_REGEX=is valid: 24 triangles,]])
 rc_app_test(cli.validate_gmsh cli check_cli.cmake -DMODE=validate -DSCENE=${RC_APP_BAD}/valid_gmsh.prm
             [[-DEXPECT_REGEX=is valid: 4 triangles, 4 joints,]])
 
@@ -170,6 +172,17 @@ rc_app_refused(io.gmsh_nan_node io 1 gmsh_nan_node.prm ""
 rc_app_refused(io.gmsh_missing_node io 1 gmsh_missing_node.prm ""
                [[entry 'Body block/Mesh file': cannot read mesh '[^']*/meshes/missing_node\.msh': line 17: element 4 names node 7, which \$Nodes does not list]])
 
+# What --validate can know before the first step (issue 13, item 2).
+rc_app_refused(io.overlap io 1 overlap.prm ""
+               [[entry 'Body block, Body weight': bodies 'block' and 'weight' overlap, by up to 0\.02 m near \([^)]*\); bodies may touch but not overlap]])
+rc_app_refused(io.duplicate_subsection io 1 duplicate_subsection.prm ""
+               [[entry 'Material concrete': subsection opened again on line 45 \(first on line 17\)]])
+rc_app_refused(io.duplicate_entry io 1 duplicate_entry.prm ""
+               [[entry 'Material concrete/Density': set again on line 19 \(first on line 18\): the second value would silently replace the first]])
+rc_app_refused(io.fixed_fracturing io 1 fixed_fracturing.prm ""
+               [[entry 'Body block/Role': a support is fixed in space \(rigid\), but its material 'concrete' fractures]])
+set_tests_properties(app.io.fixed_fracturing PROPERTIES LABELS "io;fracture")
+
 # ------------------------------------------------------------------ io: output folder
 rc_app_test(io.preserve_output io preserve_output.cmake -DSCENE_DIR=${RC_APP_BAD})
 # Only folders rc_fdem wrote (marker .rc_fdem-output) are replaced; a lock keeps runs
@@ -186,6 +199,22 @@ rc_app_test(io.log_and_progress io check_log.cmake -DSCENE_DIR=${RC_APP_SCENES}/
             -DMODE=invariance)
 rc_app_test(io.killed_run io check_log.cmake -DSCENE_DIR=${RC_APP_SCENES}/rebar_determinism
             -DMODE=killed)
+
+# Fuzzing (tests/scripts/fuzz_scenes.cmake): generated one-change variants of the small
+# valid scene (run) and of the shipped scenes (validated) must end with exit 0, 1 or 3,
+# without a signal or a stack trace, and write nothing when refused. 250 variants in 5
+# shards, so that ctest -j runs them side by side.
+foreach(shard 0 1 2)
+  rc_app_test(io.fuzz.valid_${shard} io fuzz_scenes.cmake -DSCENE=${RC_APP_BAD}/valid.prm
+              -DSHARD=${shard} -DVARIANTS=50 -DMODE=run)
+endforeach()
+rc_app_test(io.fuzz.ss2a io fuzz_scenes.cmake
+            -DSCENE=${CMAKE_CURRENT_LIST_DIR}/../parameters/ss2a.prm -DSHARD=0 -DVARIANTS=50 -DMODE=validate)
+rc_app_test(io.fuzz.elastic_beam io fuzz_scenes.cmake
+            -DSCENE=${CMAKE_CURRENT_LIST_DIR}/../parameters/elastic_beam.prm -DSHARD=0 -DVARIANTS=50 -DMODE=validate)
+foreach(t valid_0 valid_1 valid_2 ss2a elastic_beam)
+  set_tests_properties(app.io.fuzz.${t} PROPERTIES TIMEOUT 900)
+endforeach()
 
 # ------------------------------------------------------------------ elastic: regression
 # history.csv and the deterministic keys of summary.json against

@@ -1,3 +1,4 @@
+#include <rc_fdem/app/body_overlap.h>
 #include <rc_fdem/app/build_contact.h>
 #include <rc_fdem/app/build_reinforcement.h>
 #include <rc_fdem/app/model.h>
@@ -273,6 +274,7 @@ namespace rc_fdem::app
     for (unsigned int b = 0; b < scene.bodies.size(); ++b)
       mesh::append_body_mesh(scene.bodies[b].mesh, b, scene.file, "Body " + scene.bodies[b].name,
                              model.soup);
+    check_body_overlaps(scene, model.soup);
     std::vector<std::string> body_entries;
     for (const auto &b : scene.bodies)
       body_entries.push_back("Body " + b.name + (b.mesh.kind == mesh::BodyMeshSource::Kind::gmsh ?

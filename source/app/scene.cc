@@ -1,6 +1,7 @@
 #include <rc_fdem/app/gmsh_check.h>
 #include <rc_fdem/app/name_lists.h>
 #include <rc_fdem/app/scene.h>
+#include <rc_fdem/app/scene_file_scan.h>
 #include <rc_fdem/base/input_error.h>
 
 #include <deal.II/base/function_parser.h>
@@ -340,6 +341,8 @@ namespace rc_fdem::app
     const auto slash = file.find_last_of('/');
     scene.directory = slash == std::string::npos ? "." : file.substr(0, slash);
 
+    check_for_repetitions(file);
+
     // Pass 1: the lists of names, so that a subsection can be declared for each.
     ParameterHandler lists;
     declare_lists(lists);
@@ -464,6 +467,11 @@ namespace rc_fdem::app
         body.mass = prm.get_double("Mass");
         if (body.role == BodyRole::drop_weight && body.mass <= 0.0)
           throw InputError(file, section + "/Mass", "a drop-weight needs its mass (> 0 kg)");
+        if (body.fixed() && scene.fracture[body.material].enabled)
+          throw InputError(file, section + "/Role",
+                           "a " + role + " is fixed in space (rigid), but its material '" +
+                             material + "' fractures: a rigid body cannot crack; give it the "
+                             "role deformable (or impact plate), or a material without fracture");
         if (body.fixed() && body.mass > 0.0)
           throw InputError(file, section + "/Mass",
                            "a " + role + " is fixed in space; a mass means nothing for it");

@@ -1,6 +1,8 @@
 #include <rc_fdem/app/version.h>
 
-// Set for this file alone by CMakeLists.txt, so that a new commit rebuilds one file.
+// Written by CMakeLists.txt at configure time; only this file includes it.
+#include <rc_fdem_version.h>
+
 #ifndef RC_FDEM_VERSION
 #  define RC_FDEM_VERSION "unknown"
 #endif
