@@ -183,6 +183,18 @@ rc_app_refused(io.fixed_fracturing io 1 fixed_fracturing.prm ""
                [[entry 'Body block/Role': a support is fixed in space \(rigid\), but its material 'concrete' fractures]])
 set_tests_properties(app.io.fixed_fracturing PROPERTIES LABELS "io;fracture")
 
+# Plausible ranges of dimensioned entries, with the likely unit slip (issue 13, item 3).
+rc_app_refused(io.implausible_tensile_strength io 1 implausible_tensile_strength.prm ""
+               [[entry 'Material concrete/Tensile strength': 6\.2 Pa is outside the plausible range 500000 to 2e\+07 Pa: did you mean 6\.2e\+06 Pa \(MPa given as Pa\)\? \(to run it anyway: 'set Allow implausible values = true' in subsection Model\)]])
+rc_app_refused(io.implausible_thickness io 1 implausible_thickness.prm ""
+               [[entry 'Model/Thickness': 250 m is outside the plausible range 0\.001 to 10 m: did you mean 0\.25 m \(mm given as m\)\?]])
+rc_app_refused(io.implausible_gravity io 1 implausible_gravity.prm ""
+               [[entry 'Model/Gravitational acceleration': -9810 m/s\^2 is outside the plausible range -100 to 100 m/s\^2: did you mean -9\.81 m/s\^2 \(mm/s\^2 given as m/s\^2\)\?]])
+rc_app_refused(io.compressive_below_tensile io 1 compressive_below_tensile.prm ""
+               [[entry 'Material concrete/Compressive strength': 2e\+06 Pa is below the tensile strength 3e\+06 Pa of the material]])
+rc_app_test(io.allowed_implausible io check_cli.cmake -DMODE=run -DSCENE=${RC_APP_BAD}/allowed_implausible.prm
+            [[-DEXPECT_REGEX=allowed outside its plausible range \('Model/Allow implausible values'\): Model/Thickness: 250 m is outside]])
+
 # ------------------------------------------------------------------ io: output folder
 rc_app_test(io.preserve_output io preserve_output.cmake -DSCENE_DIR=${RC_APP_BAD})
 # Only folders rc_fdem wrote (marker .rc_fdem-output) are replaced; a lock keeps runs

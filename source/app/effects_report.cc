@@ -104,6 +104,8 @@ namespace rc_fdem::app
                         s.law.elastic_modulus, s.law.yield_stress, s.law.ultimate_stress);
         out += '\n';
       }
+    for (const auto &line : scene.implausible_values_allowed)
+      out += "    allowed outside its plausible range ('Model/Allow implausible values'): " + line + "\n";
     if (!model.constraints.empty())
       out += format("    %zu constraint(s), %zu probe(s)\n", model.constraints.size(), model.probes.size());
     return out;

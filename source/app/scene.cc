@@ -1,11 +1,14 @@
 #include <rc_fdem/app/gmsh_check.h>
 #include <rc_fdem/app/name_lists.h>
+#include <rc_fdem/app/plausibility.h>
 #include <rc_fdem/app/scene.h>
 #include <rc_fdem/app/scene_file_scan.h>
 #include <rc_fdem/base/input_error.h>
 
 #include <deal.II/base/function_parser.h>
 
+// boost's property tree includes boost/bind.hpp, which asks for this (or prints a note)
+#define BOOST_BIND_GLOBAL_PLACEHOLDERS
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
@@ -59,6 +62,10 @@ namespace rc_fdem::app
                         "Largest number of triangles the scene may make, checked before "
                         "meshing (an element size given in mm instead of m would otherwise "
                         "fill the memory) [-].");
+      prm.declare_entry("Allow implausible values", "false", Patterns::Bool(),
+                        "For experts: run although entries lie outside their plausible "
+                        "ranges (each range is given with its entry); the run then lists the "
+                        "values it allowed.");
       prm.declare_entry("Gravitational acceleration", "0, -9.81",
                         Patterns::List(Patterns::Double(), 2, 2, ","),
                         "Acceleration of gravity x, y [m/s^2].");
@@ -212,47 +219,89 @@ namespace rc_fdem::app
     // in SI units (penalties ~1e12 Pa), far below where products overflow.
     constexpr double largest_plausible = 1e16;
 
+    // Every entry of the tree with its value; `path` is the section path so far.
     void
-    check_numbers(const boost::property_tree::ptree &node, const std::string &path,
-                  const std::string &file)
+    collect_entries(const boost::property_tree::ptree &node, const std::string &path,
+                    std::vector<EntryValue> &entries, std::vector<bool> &numeric)
     {
       for (const auto &[key, child] : node)
         {
           const std::string name = path + demangled(key);
           if (child.count("value") == 0 || child.count("pattern_description") == 0)
             {
-              check_numbers(child, name + "/", file);
+              collect_entries(child, name + "/", entries, numeric);
               continue;
             }
-          if (child.get<std::string>("pattern_description").find("[Double") == std::string::npos)
+          entries.push_back({name, child.get<std::string>("value")});
+          numeric.push_back(child.get<std::string>("pattern_description").find("[Double") !=
+                            std::string::npos);
+        }
+    }
+
+    /**
+     * Every number of every entry must be finite and of a size that can mean
+     * something; returns every entry with its value (for the plausibility checks).
+     */
+    std::vector<EntryValue>
+    checked_entries(const ParameterHandler &prm, const std::string &file)
+    {
+      std::stringstream json;
+      prm.print_parameters(json, ParameterHandler::JSON);
+      boost::property_tree::ptree tree;
+      boost::property_tree::read_json(json, tree);
+      std::vector<EntryValue> entries;
+      std::vector<bool>       numeric;
+      collect_entries(tree, "", entries, numeric);
+      for (unsigned int i = 0; i < entries.size(); ++i)
+        {
+          if (!numeric[i])
             continue;
-          const std::string value = child.get<std::string>("value");
-          std::stringstream items(value);
+          std::stringstream items(entries[i].value);
           for (std::string item; std::getline(items, item, ',');)
             {
               const double x = std::strtod(item.c_str(), nullptr);
               if (!std::isfinite(x) || std::abs(x) > largest_plausible)
                 {
                   std::ostringstream problem;
-                  problem << "'" << value << "' is no plausible value: " << x
+                  problem << "'" << entries[i].value << "' is no plausible value: " << x
                           << " is beyond any physical quantity of a scene (the largest "
                              "magnitude accepted is "
                           << largest_plausible << ")";
-                  throw InputError(file, name, problem.str());
+                  throw InputError(file, entries[i].name, problem.str());
                 }
             }
         }
+      return entries;
     }
 
-    // Every number of every entry: finite and of a size that can mean something.
-    void
-    check_numbers(const ParameterHandler &prm, const std::string &file)
+    /**
+     * ParameterHandler's listing with one more comment line before each entry that
+     * has a plausible range.
+     */
+    std::string
+    with_ranges(const std::string &listing)
     {
-      std::stringstream json;
-      prm.print_parameters(json, ParameterHandler::JSON);
-      boost::property_tree::ptree tree;
-      boost::property_tree::read_json(json, tree);
-      check_numbers(tree, "", file);
+      std::istringstream in(listing);
+      std::string        out, line, section;
+      while (std::getline(in, line))
+        {
+          const auto first = line.find_first_not_of(' ');
+          if (first != std::string::npos && line.compare(first, 11, "subsection ") == 0)
+            section = line.substr(first + 11);
+          else if (first != std::string::npos && line.substr(first) == "end")
+            section.clear();
+          else if (first != std::string::npos && line.compare(first, 4, "set ") == 0)
+            {
+              const auto        eq    = line.find('=');
+              std::string       entry = line.substr(first + 4, eq - first - 4);
+              while (!entry.empty() && entry.back() == ' ')
+                entry.pop_back();
+              if (const std::string range = plausible_range_text(section, entry); !range.empty())
+                out += line.substr(0, first) + "# " + range + "\n";
+            }
+          out += line + "\n";
+        }
+      return out;
     }
 
     std::string
@@ -327,7 +376,9 @@ namespace rc_fdem::app
     output::Probe::declare_parameters(prm);
     prm.leave_subsection();
     declare_reinforcement_sections(prm, {{"<name>"}, {"<name>"}});
-    prm.print_parameters(out, ParameterHandler::PRM | ParameterHandler::KeepDeclarationOrder);
+    std::ostringstream listing;
+    prm.print_parameters(listing, ParameterHandler::PRM | ParameterHandler::KeepDeclarationOrder);
+    out << with_ranges(listing.str());
   }
 
   Scene
@@ -388,7 +439,11 @@ namespace rc_fdem::app
       }
     declare_reinforcement_sections(prm, rebar_names);
     parse_file(prm, file, false);
-    check_numbers(prm, file);
+    const auto entries = checked_entries(prm, file);
+    prm.enter_subsection("Model");
+    scene.implausible_values_allowed =
+      check_plausibility(entries, prm.get_bool("Allow implausible values"), file);
+    prm.leave_subsection();
 
     scene.name = prm.get("Name");
     if (scene.name.empty() || scene.name.find('/') != std::string::npos)

@@ -7,6 +7,7 @@
 #                       statuses) on stdout, nothing on stderr.
 # MODE version          --version exits 0 and prints "rc_fdem <version>", with the git
 #                       commit when the build was configured in a git work tree.
+# MODE run              SCENE runs (exit 0, nothing on stderr) and prints EXPECT_REGEX.
 # MODE print_parameters --print-parameters exits 0 and prints every subsection and
 #                       key entries with their documentation.
 # MODE validate         --validate SCENE exits 0, prints the triangle and joint
@@ -31,6 +32,14 @@ elseif(MODE STREQUAL "version")
   rc_run(r "${run_dir}" --version)
   rc_expect_status(r 0)
   rc_expect_match(stdout "${r_stdout}" "^rc_fdem [0-9]+\\.[0-9]+\\.[0-9]+( \\(git [0-9a-f]+(\\+changes)?\\))?\n$")
+  rc_expect_match(stderr "${r_stderr}" "^$")
+
+elseif(MODE STREQUAL "run")
+  rc_require(SCENE EXPECT_REGEX)
+  rc_copy_scene_folder("${SCENE}" "${WORK_DIR}/input" scene_copy)
+  rc_run(r "${run_dir}" --threads 1 "${scene_copy}")
+  rc_expect_status(r 0)
+  rc_expect_match(stdout "${r_stdout}" "${EXPECT_REGEX}")
   rc_expect_match(stderr "${r_stderr}" "^$")
 
 elseif(MODE STREQUAL "print_parameters")
@@ -60,7 +69,9 @@ elseif(MODE STREQUAL "print_parameters")
           "Initial velocity|Initial velocity x; y"
           "Selector|How nodes are chosen"
           "Directions|velocity components"
-          "Quantity|displacement \\[m\\] or velocity")
+          "Quantity|displacement \\[m\\] or velocity"
+          "Tensile strength|Plausible: 500000 to 2e\\+07 Pa"
+          "Allow implausible values|For experts")
     string(REPLACE "|" ";" pair "${entry_and_doc}")
     list(GET pair 0 entry)
     list(GET pair 1 doc)

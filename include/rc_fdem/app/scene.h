@@ -83,6 +83,8 @@ namespace rc_fdem::app
     bool                 gravity   = false;
     double               gravity_x = 0.0, gravity_y = -9.81; // m/s^2
     double               max_triangles = 2e6; // cap on the triangle count, checked before meshing
+    // 'Model/Allow implausible values': the values outside their ranges it let through
+    std::vector<std::string> implausible_values_allowed;
 
     std::vector<material::ElasticMaterial> materials;
     std::vector<material::ConcreteFracture> fracture; // per material, same order
