@@ -57,6 +57,7 @@ endfunction()
 
 # ------------------------------------------------------------------ cli
 rc_app_test(cli.help cli check_cli.cmake -DMODE=help)
+rc_app_test(cli.version cli check_cli.cmake -DMODE=version)
 rc_app_test(cli.print_parameters cli check_cli.cmake -DMODE=print_parameters)
 rc_app_test(cli.validate cli check_cli.cmake -DMODE=validate -DSCENE=${RC_APP_BAD}/valid.prm
             [[-DEXPECT_REGEX=is valid: 16 triangles, 18 joints, dt = 1\.03[0-9]*e-06 s, dt / dt_critical = 0\.5]])
@@ -70,6 +71,8 @@ rc_app_test(cli.validate_ss1a cli check_cli.cmake -DMODE=validate
 rc_app_test(cli.validate_ss3a cli check_cli.cmake -DMODE=validate
             -DSCENE=${CMAKE_CURRENT_LIST_DIR}/../parameters/ss3a.prm
             [[-DEXPECT_REGEX=is valid: 6824 triangles, 9975 joints,]])
+rc_app_test(cli.validate_touching cli check_cli.cmake -DMODE=validate -DSCENE=${RC_APP_BAD}/valid_touching.prm
+            [[-DEXPECT_REGEX=is valid: 24 triangles,]])
 rc_app_test(cli.validate_gmsh cli check_cli.cmake -DMODE=validate -DSCENE=${RC_APP_BAD}/valid_gmsh.prm
             [[-DEXPECT_REGEX=is valid: 4 triangles, 4 joints,]])
 
@@ -142,8 +145,88 @@ rc_app_refused(io.bar_outside io 1 bar_outside.prm ""
                [[entry 'Bar main/Start point, End point': rebar 'main' leaves the concrete at \(0\.2, 0\.03\)]])
 set_tests_properties(app.io.bar_outside PROPERTIES LABELS "io;rebar")
 
+# Values no scene can mean, and malformed expressions and meshes: exit 1 naming the
+# entry, no stack trace (expect_failure.cmake: exactly one line on stderr).
+rc_app_refused(io.initial_velocity_inf io 1 initial_velocity_inf.prm ""
+               [[entry 'Body block/Initial velocity': 'inf; -8' is not two expressions of x, y separated by ';': .*Unexpected token "inf"]])
+rc_app_refused(io.initial_velocity_syntax io 1 initial_velocity_syntax.prm ""
+               [[entry 'Body block/Initial velocity': '0; -8\*' is not two expressions of x, y separated by ';': .*Unexpected end of expression]])
+rc_app_refused(io.initial_velocity_not_finite io 1 initial_velocity_not_finite.prm ""
+               [[entry 'Body block/Initial velocity': '1/x; 0' gives \([^)]*\) m/s at \(0 [-0-9.e]+\), which is not finite]])
+rc_app_refused(io.initial_velocity_too_fast io 1 initial_velocity_too_fast.prm ""
+               [[entry 'Body block/Initial velocity': '0; -8000' gives \(0, -8000\) m/s at \([^)]*\): faster than the dilatational wave of concrete \([0-9]+ m/s\)]])
+rc_app_refused(io.absurd_value io 1 absurd_value.prm ""
+               [[entry 'Material concrete/Young's modulus': '1e300' is no plausible value]])
+rc_app_refused(io.element_size_huge io 1 element_size_huge.prm ""
+               [[entry 'Body block/Element size': '1e300' is no plausible value]])
+rc_app_refused(io.element_size_larger_than_body io 1 element_size_larger_than_body.prm ""
+               [[entry 'Body block/Element size': 50 m is larger than the rectangle itself \(0\.2 x 0\.1 m\)]])
+rc_app_refused(io.element_size_tiny io 1 element_size_tiny.prm ""
+               [[entry 'Body block/Element size': 1e-05 m would make 4e\+08 triangles in this body \(2 x 20000 x 10000\), more than 'Model/Maximum triangles' = 2e\+06]])
+rc_app_refused(io.too_many_steps io 1 too_many_steps.prm ""
+               [[entry 'Time/End time': t = 2e\+05 s at dt = 1\.033e-06 s takes [0-9.e+]+ steps, more than 1e\+09]])
+rc_app_refused(io.gmsh_format41 io 1 gmsh_format41.prm ""
+               [[entry 'Body block/Mesh file': cannot read mesh '[^']*/meshes/format41\.msh': line 2: the file is in Gmsh format 4\.1; rc_fdem reads format 2\.2]])
+rc_app_refused(io.gmsh_nan_node io 1 gmsh_nan_node.prm ""
+               [[entry 'Body block/Mesh file': cannot read mesh '[^']*/meshes/nan_node\.msh': line 8: node 3: 'nan' is not a finite coordinate]])
+rc_app_refused(io.gmsh_missing_node io 1 gmsh_missing_node.prm ""
+               [[entry 'Body block/Mesh file': cannot read mesh '[^']*/meshes/missing_node\.msh': line 17: element 4 names node 7, which \$Nodes does not list]])
+
+# What --validate can know before the first step (issue 13, item 2).
+rc_app_refused(io.overlap io 1 overlap.prm ""
+               [[entry 'Body block, Body weight': bodies 'block' and 'weight' overlap, by up to 0\.02 m near \([^)]*\); bodies may touch but not overlap]])
+rc_app_refused(io.duplicate_subsection io 1 duplicate_subsection.prm ""
+               [[entry 'Material concrete': subsection opened again on line 45 \(first on line 17\)]])
+rc_app_refused(io.duplicate_entry io 1 duplicate_entry.prm ""
+               [[entry 'Material concrete/Density': set again on line 19 \(first on line 18\): the second value would silently replace the first]])
+rc_app_refused(io.fixed_fracturing io 1 fixed_fracturing.prm ""
+               [[entry 'Body block/Role': a support is fixed in space \(rigid\), but its material 'concrete' fractures]])
+set_tests_properties(app.io.fixed_fracturing PROPERTIES LABELS "io;fracture")
+
+# Plausible ranges of dimensioned entries, with the likely unit slip (issue 13, item 3).
+rc_app_refused(io.implausible_tensile_strength io 1 implausible_tensile_strength.prm ""
+               [[entry 'Material concrete/Tensile strength': 6\.2 Pa is outside the plausible range 500000 to 2e\+07 Pa: did you mean 6\.2e\+06 Pa \(MPa given as Pa\)\? \(to run it anyway: 'set Allow implausible values = true' in subsection Model\)]])
+rc_app_refused(io.implausible_thickness io 1 implausible_thickness.prm ""
+               [[entry 'Model/Thickness': 250 m is outside the plausible range 0\.001 to 10 m: did you mean 0\.25 m \(mm given as m\)\?]])
+rc_app_refused(io.implausible_gravity io 1 implausible_gravity.prm ""
+               [[entry 'Model/Gravitational acceleration': -9810 m/s\^2 is outside the plausible range -100 to 100 m/s\^2: did you mean -9\.81 m/s\^2 \(mm/s\^2 given as m/s\^2\)\?]])
+rc_app_refused(io.compressive_below_tensile io 1 compressive_below_tensile.prm ""
+               [[entry 'Material concrete/Compressive strength': 2e\+06 Pa is below the tensile strength 3e\+06 Pa of the material]])
+rc_app_test(io.allowed_implausible io check_cli.cmake -DMODE=run -DSCENE=${RC_APP_BAD}/allowed_implausible.prm
+            [[-DEXPECT_REGEX=allowed outside its plausible range \('Model/Allow implausible values'\): Model/Thickness: 250 m is outside]])
+
 # ------------------------------------------------------------------ io: output folder
 rc_app_test(io.preserve_output io preserve_output.cmake -DSCENE_DIR=${RC_APP_BAD})
+# Only folders rc_fdem wrote (marker .rc_fdem-output) are replaced; a lock keeps runs
+# apart (tests/scripts/output_folder.cmake describes each case).
+foreach(case user_file foreign_folder added_file trailing_slash dot scene_folder device
+             lock_held stale_lock rerun)
+  rc_app_test(io.output_folder.${case} io output_folder.cmake -DSCENE=${RC_APP_BAD}/valid.prm
+              -DCASE=${case})
+endforeach()
+
+# What a run prints (version, effects, progress, log.txt), that it never changes the
+# results, and that a killed run keeps its log and frees the folder for the next run.
+rc_app_test(io.log_and_progress io check_log.cmake -DSCENE_DIR=${RC_APP_SCENES}/contact_determinism
+            -DMODE=invariance)
+rc_app_test(io.killed_run io check_log.cmake -DSCENE_DIR=${RC_APP_SCENES}/rebar_determinism
+            -DMODE=killed)
+
+# Fuzzing (tests/scripts/fuzz_scenes.cmake): generated one-change variants of the small
+# valid scene (run) and of the shipped scenes (validated) must end with exit 0, 1 or 3,
+# without a signal or a stack trace, and write nothing when refused. 250 variants in 5
+# shards, so that ctest -j runs them side by side.
+foreach(shard 0 1 2)
+  rc_app_test(io.fuzz.valid_${shard} io fuzz_scenes.cmake -DSCENE=${RC_APP_BAD}/valid.prm
+              -DSHARD=${shard} -DVARIANTS=50 -DMODE=run)
+endforeach()
+rc_app_test(io.fuzz.ss2a io fuzz_scenes.cmake
+            -DSCENE=${CMAKE_CURRENT_LIST_DIR}/../parameters/ss2a.prm -DSHARD=0 -DVARIANTS=50 -DMODE=validate)
+rc_app_test(io.fuzz.elastic_beam io fuzz_scenes.cmake
+            -DSCENE=${CMAKE_CURRENT_LIST_DIR}/../parameters/elastic_beam.prm -DSHARD=0 -DVARIANTS=50 -DMODE=validate)
+foreach(t valid_0 valid_1 valid_2 ss2a elastic_beam)
+  set_tests_properties(app.io.fuzz.${t} PROPERTIES TIMEOUT 900)
+endforeach()
 
 # ------------------------------------------------------------------ elastic: regression
 # history.csv and the deterministic keys of summary.json against

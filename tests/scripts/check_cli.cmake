@@ -5,6 +5,9 @@
 #
 # MODE help             --help exits 0 and prints the usage (every option, the exit
 #                       statuses) on stdout, nothing on stderr.
+# MODE version          --version exits 0 and prints "rc_fdem <version>", with the git
+#                       commit when the build was configured in a git work tree.
+# MODE run              SCENE runs (exit 0, nothing on stderr) and prints EXPECT_REGEX.
 # MODE print_parameters --print-parameters exits 0 and prints every subsection and
 #                       key entries with their documentation.
 # MODE validate         --validate SCENE exits 0, prints the triangle and joint
@@ -21,8 +24,22 @@ rc_fresh_dir("${run_dir}")
 if(MODE STREQUAL "help")
   rc_run(r "${run_dir}" --help)
   rc_expect_status(r 0)
-  rc_expect_match(stdout "${r_stdout}" "^usage: rc_fdem" "--threads N" "--validate SCENE"
+  rc_expect_match(stdout "${r_stdout}" "^usage: rc_fdem" "--threads N" "--validate SCENE" "--version" "--progress S"
                   "--print-parameters" "--help" "exit status: 0 done, 1 input error, 2 usage error, 3")
+  rc_expect_match(stderr "${r_stderr}" "^$")
+
+elseif(MODE STREQUAL "version")
+  rc_run(r "${run_dir}" --version)
+  rc_expect_status(r 0)
+  rc_expect_match(stdout "${r_stdout}" "^rc_fdem [0-9]+\\.[0-9]+\\.[0-9]+( \\(git [0-9a-f]+(\\+changes)?\\))?\n$")
+  rc_expect_match(stderr "${r_stderr}" "^$")
+
+elseif(MODE STREQUAL "run")
+  rc_require(SCENE EXPECT_REGEX)
+  rc_copy_scene_folder("${SCENE}" "${WORK_DIR}/input" scene_copy)
+  rc_run(r "${run_dir}" --threads 1 "${scene_copy}")
+  rc_expect_status(r 0)
+  rc_expect_match(stdout "${r_stdout}" "${EXPECT_REGEX}")
   rc_expect_match(stderr "${r_stderr}" "^$")
 
 elseif(MODE STREQUAL "print_parameters")
@@ -52,7 +69,9 @@ elseif(MODE STREQUAL "print_parameters")
           "Initial velocity|Initial velocity x; y"
           "Selector|How nodes are chosen"
           "Directions|velocity components"
-          "Quantity|displacement \\[m\\] or velocity")
+          "Quantity|displacement \\[m\\] or velocity"
+          "Tensile strength|Plausible: 500000 to 2e\\+07 Pa"
+          "Allow implausible values|For experts")
     string(REPLACE "|" ";" pair "${entry_and_doc}")
     list(GET pair 0 entry)
     list(GET pair 1 doc)
