@@ -60,16 +60,16 @@ rc_app_test(cli.help cli check_cli.cmake -DMODE=help)
 rc_app_test(cli.print_parameters cli check_cli.cmake -DMODE=print_parameters)
 rc_app_test(cli.validate cli check_cli.cmake -DMODE=validate -DSCENE=${RC_APP_BAD}/valid.prm
             [[-DEXPECT_REGEX=is valid: 16 triangles, 18 joints, dt = 1\.03[0-9]*e-06 s, dt / dt_critical = 0\.5]])
-# the shipped Toronto scenes stay valid scenes (bodies, bars, contact)
+# the shipped Toronto scenes stay valid scenes (bodies on the Gmsh meshes of parameters/meshes, bars, contact)
 rc_app_test(cli.validate_ss2a cli check_cli.cmake -DMODE=validate
             -DSCENE=${CMAKE_CURRENT_LIST_DIR}/../parameters/ss2a.prm
-            [[-DEXPECT_REGEX=is valid: 6824 triangles, 9975 joints,]])
+            [[-DEXPECT_REGEX=is valid: 8772 triangles, 12897 joints,]])
 rc_app_test(cli.validate_ss1a cli check_cli.cmake -DMODE=validate
             -DSCENE=${CMAKE_CURRENT_LIST_DIR}/../parameters/ss1a.prm
-            [[-DEXPECT_REGEX=is valid: 6824 triangles, 9975 joints,]])
+            [[-DEXPECT_REGEX=is valid: 8772 triangles, 12897 joints,]])
 rc_app_test(cli.validate_ss3a cli check_cli.cmake -DMODE=validate
             -DSCENE=${CMAKE_CURRENT_LIST_DIR}/../parameters/ss3a.prm
-            [[-DEXPECT_REGEX=is valid: 6824 triangles, 9975 joints,]])
+            [[-DEXPECT_REGEX=is valid: 8772 triangles, 12897 joints,]])
 rc_app_test(cli.validate_gmsh cli check_cli.cmake -DMODE=validate -DSCENE=${RC_APP_BAD}/valid_gmsh.prm
             [[-DEXPECT_REGEX=is valid: 4 triangles, 4 joints,]])
 

@@ -6,14 +6,27 @@ specimens (stirrup spacing, concrete) comes from ../saatci_static/specimens.py, 
 ../../../shared/data/saatci2009/specimens.csv; the measured first-impact response from
 first_impact_results.csv is quoted in the header.
 
-usage: make_scene.py SPECIMEN [AGGREGATE_SIZE=0.01] [END_TIME=0.03] [NAME=specimen in lower case] > scene.prm
+usage: make_scene.py SPECIMEN [AGGREGATE_SIZE=0.01] [END_TIME=0.03] [NAME=specimen in lower case]
+                     [--element-size H=0.025] [--output FILE] [--mesh-dir DIR] [--remesh]
 (AGGREGATE_SIZE 0: no aggregate interlock, the paper's model)
+
+The bodies are unstructured, mirror-symmetric Gmsh meshes (symmetric_mesh.py): the beam at
+element size H, the plate, supports and hold-downs at H, the drop-weight at 2 H. Their .geo
+and .msh files go to DIR (default parameters/meshes, named after the body and its element
+size, e.g. beam_25mm.msh); Gmsh runs only for a mesh that is not there yet or whose .geo
+changed (or with --remesh). The scene is written to FILE (default: standard output, for a
+scene in parameters/) and names the meshes relative to FILE's folder.
 """
+import argparse
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "saatci_static"))
 from specimens import SPECIMENS, bar_sections, concrete_of, steel_sections  # noqa: E402
+from symmetric_mesh import count_triangles, make_mesh, symmetric_rectangle_geo  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PARAMETERS = os.path.normpath(os.path.join(HERE, "..", "..", "parameters"))
 
 # measured first impact (secondary transcription; ../../../shared/data/saatci2009)
 MEASURED = {
@@ -22,12 +35,48 @@ MEASURED = {
     "SS3a": "# Measured (secondary): peak impact force 1421 kN (deflection and reaction not available\n# here).\n",
 }
 
-name = sys.argv[1]
+arguments = argparse.ArgumentParser(description="Writes a Toronto drop-weight scene.")
+arguments.add_argument("specimen", choices=sorted(SPECIMENS))
+arguments.add_argument("aggregate_size", nargs="?", type=float, default=0.01)
+arguments.add_argument("end_time", nargs="?", type=float, default=0.03)
+arguments.add_argument("scene_name", nargs="?", default=None)
+arguments.add_argument("--element-size", type=float, default=0.025,
+                       help="element size of the beam, the plate, supports and hold-downs [m]")
+arguments.add_argument("--output", default=None, help="scene file (default: standard output)")
+arguments.add_argument("--mesh-dir", default=os.path.join(PARAMETERS, "meshes"))
+arguments.add_argument("--remesh", action="store_true", help="run Gmsh even if the .msh exists")
+args = arguments.parse_args()
+name = args.specimen
 specimen = SPECIMENS[name]
 concrete = concrete_of(specimen)
-aggregate_size = float(sys.argv[2]) if len(sys.argv) > 2 else 0.01
-end_time = float(sys.argv[3]) if len(sys.argv) > 3 else 0.03
-scene_name = sys.argv[4] if len(sys.argv) > 4 else name.lower()
+aggregate_size = args.aggregate_size
+end_time = args.end_time
+scene_name = args.scene_name or name.lower()
+h = args.element_size
+scene_dir = os.path.dirname(os.path.abspath(args.output)) if args.output else PARAMETERS
+
+
+def mesh_of(body, description, half_width, height, element_size, bottom_marks=(), top_marks=()):
+    """Makes (or finds) the symmetric mesh of one body shape; returns its path relative to the
+    scene's folder and its number of triangles."""
+    geo = os.path.join(args.mesh_dir, f"{body}_{1e3 * element_size:g}mm.geo")
+    text = symmetric_rectangle_geo(description, half_width, height, element_size,
+                                   bottom_marks, top_marks)
+    msh = make_mesh(geo, text, args.remesh)
+    return os.path.relpath(msh, scene_dir), count_triangles(msh)
+
+
+# beam: vertices where the supports (bottom) and the plate and hold-downs (top) end
+beam_mesh, beam_triangles = mesh_of(
+    "beam", "Toronto beam, 4.88 m x 410 mm, centred on midspan x = 0", 2.44, 0.41, h,
+    bottom_marks=(1.45, 1.55), top_marks=(0.15, 1.45, 1.55))
+plate_mesh, plate_triangles = mesh_of(
+    "plate", "impact plate, 300 x 50 mm, centred on x = 0", 0.15, 0.05, h)
+block_mesh, block_triangles = mesh_of(
+    "block", "support or hold-down block, 100 x 50 mm, centred on x = 0", 0.05, 0.05, h)
+weight_mesh, weight_triangles = mesh_of(
+    "weight", "drop-weight, 300 x 200 mm, centred on x = 0", 0.15, 0.2, 2 * h)
+n_triangles = beam_triangles + plate_triangles + 4 * block_triangles + weight_triangles
 spacing = specimen["stirrup_spacing"]
 # stirrups symmetric about midspan, none on it (s/2 + k s), at least 110 mm from the ends
 per_side = int((2.44 - 0.11 - spacing / 2) / spacing + 1e-9) + 1
@@ -49,7 +98,7 @@ G_f = concrete["G_f"]
 G_II = 10 * G_f
 n_stirrups = 2 * per_side
 
-sys.stdout.write(f"""# Toronto drop-weight test {name} (Saatci & Vecchio 2009), first impact: a 211 kg
+scene = f"""# Toronto drop-weight test {name} (Saatci & Vecchio 2009), first impact: a 211 kg
 # drop-weight at 8.0 m/s on a 300 x 50 mm steel plate at midspan of a 4.88 m beam
 # (250 x 410 mm) on supports 3.0 m apart with hold-downs above them. Plane stress,
 # thickness = beam width. Data: ../shared/data/saatci2009 (confidence noted there).
@@ -58,7 +107,9 @@ sys.stdout.write(f"""# Toronto drop-weight test {name} (Saatci & Vecchio 2009), 
 # hold-downs are fixed 100 mm wide steel blocks; friction 0.3 at every contact;
 # E_c = 2 f_c / eps_0; G_f = 73 f_c^0.18 (fib MC 2010); c = 2 f_t; viscous damping 5e5 Pa s;
 # eps_sh, eps_u of the steels assumed; {interlock_comment}
-# Element size 25 mm (6 824 triangles).
+# Meshes: Gmsh, unstructured (Delaunay) and mirror-symmetric about midspan, so that cracks
+# have no preferred direction or side (the .geo recipes beside the .msh files); element size
+# {1e3 * h:g} mm ({format(n_triangles, ',').replace(',', ' ')} triangles; the drop-weight {2e3 * h:g} mm).
 {measured}set Name        = {scene_name}
 set Materials   = concrete, steel
 set Bodies      = beam, plate, weight, left_support, right_support, left_hold, right_hold
@@ -109,60 +160,59 @@ subsection Material steel
 end
 
 subsection Body beam
-  set Material           = concrete
-  set Lower left corner  = -2.44, 0
-  set Upper right corner = 2.44, 0.41
-  set Element size       = 0.025
+  set Material  = concrete
+  set Mesh      = gmsh
+  set Mesh file = {beam_mesh}
 end
 
 subsection Body plate
-  set Material           = steel
-  set Role               = impact plate
-  set Lower left corner  = -0.15, 0.41
-  set Upper right corner = 0.15, 0.46
-  set Element size       = 0.025
+  set Material  = steel
+  set Role      = impact plate
+  set Mesh      = gmsh
+  set Mesh file = {plate_mesh}
+  set Offset    = 0, 0.41
 end
 
 subsection Body weight
-  set Material           = steel
-  set Role               = drop-weight
-  set Mass               = 211
-  set Lower left corner  = -0.15, 0.461
-  set Upper right corner = 0.15, 0.661
-  set Element size       = 0.05
-  set Initial velocity   = 0; -8
+  set Material         = steel
+  set Role             = drop-weight
+  set Mass             = 211
+  set Mesh             = gmsh
+  set Mesh file        = {weight_mesh}
+  set Offset           = 0, 0.461
+  set Initial velocity = 0; -8
 end
 
 subsection Body left_support
-  set Material           = steel
-  set Role               = support
-  set Lower left corner  = -1.55, -0.05
-  set Upper right corner = -1.45, 0
-  set Element size       = 0.025
+  set Material  = steel
+  set Role      = support
+  set Mesh      = gmsh
+  set Mesh file = {block_mesh}
+  set Offset    = -1.5, -0.05
 end
 
 subsection Body right_support
-  set Material           = steel
-  set Role               = support
-  set Lower left corner  = 1.45, -0.05
-  set Upper right corner = 1.55, 0
-  set Element size       = 0.025
+  set Material  = steel
+  set Role      = support
+  set Mesh      = gmsh
+  set Mesh file = {block_mesh}
+  set Offset    = 1.5, -0.05
 end
 
 subsection Body left_hold
-  set Material           = steel
-  set Role               = hold-down
-  set Lower left corner  = -1.55, 0.41
-  set Upper right corner = -1.45, 0.46
-  set Element size       = 0.025
+  set Material  = steel
+  set Role      = hold-down
+  set Mesh      = gmsh
+  set Mesh file = {block_mesh}
+  set Offset    = -1.5, 0.41
 end
 
 subsection Body right_hold
-  set Material           = steel
-  set Role               = hold-down
-  set Lower left corner  = 1.45, 0.41
-  set Upper right corner = 1.55, 0.46
-  set Element size       = 0.025
+  set Material  = steel
+  set Role      = hold-down
+  set Mesh      = gmsh
+  set Mesh file = {block_mesh}
+  set Offset    = 1.5, 0.41
 end
 
 subsection Probe midspan_deflection
@@ -174,4 +224,9 @@ end
 
 {steel_sections()}
 {bar_sections(-2.41, 2.41, 0.0125, first_stirrup, n_stirrups, spacing)}
-""")
+"""
+if args.output:
+    with open(args.output, "w") as f:
+        f.write(scene)
+else:
+    sys.stdout.write(scene)
