@@ -1,14 +1,18 @@
 #!/usr/bin/env python3
 """Is the crack pattern of a Toronto drop-weight run symmetric about midspan (x = 0)?
 
-usage: crack_symmetry.py OUT_DIR [--map] [--svg FILE]
-  OUT_DIR  a run's output folder (breaks.csv, joints.pvd and its joints-*.vtu)
+usage: crack_symmetry.py OUT_DIR [--time T] [--map] [--svg FILE]
+  OUT_DIR  a run's output folder (breaks.csv, joints.pvd and its joints-*.vtu), or the
+           .partial folder of a run still going (no breaks.csv yet)
+  --time   use the joints VTU written last at or before T seconds (default: the last one)
+           and the joints broken by then
   --map    also print a text map of the broken joints over the beam
-  --svg    also draw the broken joints (final positions) into FILE
+  --svg    also draw the broken joints (positions of the VTU) into FILE
 
 Prints, left and right of midspan:
-- broken joints (breaks.csv, position at breaking) per region along the beam;
-- from the last joints VTU (broken joints, state 2, as line cells at their final position):
+- broken joints per region along the beam (breaks.csv: position at breaking; without it
+  the midpoints of the broken joints in the VTU);
+- from the joints VTU (broken joints, state 2, as line cells at their position then):
   how many broken joints lean one way or the other. A joint is "/" when its line rises to
   the right (angle 15-75 degrees from horizontal) and "\\" when it falls to the right
   (105-165 degrees); steeper or flatter ones are counted as vertical or horizontal.
@@ -37,18 +41,25 @@ REGIONS = [(0.0, 0.15, "under the plate (|x| < 0.15 m)"),
            (1.55, 2.44, "overhang")]
 
 
-def read_breaks(out_dir):
-    with open(os.path.join(out_dir, "breaks.csv")) as f:
-        return [(float(r["x_m"]), float(r["y_m"]), r["mode"]) for r in csv.DictReader(f)]
+def read_breaks(out_dir, until):
+    """(x, y, mode) of the joints broken up to time until, or None without breaks.csv."""
+    file = os.path.join(out_dir, "breaks.csv")
+    if not os.path.exists(file):
+        return None
+    with open(file) as f:
+        return [(float(r["x_m"]), float(r["y_m"]), r["mode"]) for r in csv.DictReader(f)
+                if float(r["time_s"]) <= until]
 
 
-def last_joints_vtu(out_dir):
-    """The file of the last record of joints.pvd."""
+def joints_vtu_at(out_dir, time=None):
+    """(time, file) of the last record of joints.pvd at or before time (None: the last)."""
     pvd = open(os.path.join(out_dir, "joints.pvd")).read()
-    files = re.findall(r'file="([^"]+)"', pvd)
-    if not files:
+    records = [(float(t), f) for t, f in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd)]
+    if time is not None:
+        records = [r for r in records if r[0] <= time * (1 + 1e-6)]
+    if not records:
         raise SystemExit(f"crack_symmetry.py: no record in {out_dir}/joints.pvd")
-    return os.path.join(out_dir, files[-1])
+    return records[-1][0], os.path.join(out_dir, records[-1][1])
 
 
 def decode_data_array(text, kind, header_type):
@@ -174,25 +185,30 @@ def write_svg(file, lines, x_range=(-2.5, 2.5), y_range=(-0.1, 0.5), scale=400):
 def main():
     arguments = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     arguments.add_argument("out_dir")
+    arguments.add_argument("--time", type=float)
     arguments.add_argument("--map", action="store_true")
     arguments.add_argument("--svg")
     args = arguments.parse_args()
 
-    # the beam only: the steel bodies do not fracture, but keep to the beam's depth anyway
-    breaks = [b for b in read_breaks(args.out_dir) if -1e-3 <= b[1] <= 0.411]
+    time, vtu = joints_vtu_at(args.out_dir, args.time)
+    # only the beam fractures; keep to its depth (and the joints' positions near it)
+    lines = [l for l in read_broken_lines(vtu) if -0.05 <= 0.5 * (l[0][1] + l[1][1]) <= 0.46]
+    breaks = read_breaks(args.out_dir, time)
+    source = "breaks.csv"
+    if breaks is None:
+        breaks = [(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), "") for a, b in lines]
+        source = os.path.basename(vtu)
     count = {s: 0 for s in ("left", "mid", "right")}
     for x, _, _ in breaks:
         count[side_of(x)] += 1
-    print(f"{args.out_dir}: {len(breaks)} broken joints (breaks.csv): left {count['left']}, "
-          f"right {count['right']}, on the midspan line {count['mid']}")
+    print(f"{args.out_dir} at {1e3 * time:.2f} ms: {len(breaks)} broken joints ({source}): left "
+          f"{count['left']}, right {count['right']}, on the midspan line {count['mid']}")
     print(f"  {'region':32s} {'left':>6s} {'right':>6s}")
     for lo, hi, label in REGIONS:
         n = {s: sum(1 for x, _, _ in breaks if side_of(x) == s and lo <= abs(x) < hi)
              for s in ("left", "right")}
         print(f"  {label:32s} {n['left']:6d} {n['right']:6d}")
 
-    vtu = last_joints_vtu(args.out_dir)
-    lines = [l for l in read_broken_lines(vtu) if -0.05 <= 0.5 * (l[0][1] + l[1][1]) <= 0.46]
     print(f"  inclination of the broken joints in {os.path.basename(vtu)} ({len(lines)} lines):")
     kinds = ("/", "\\", "|", "-")
     print("  " + " " * 6 + "".join(f" {k:>5s}" for k in kinds) + "  lean (+1 all /, -1 all \\)")

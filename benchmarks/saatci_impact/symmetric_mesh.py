@@ -6,9 +6,10 @@ cracks can only lean one way and the beam fails on one side of a symmetric blow 
 observation 6). These meshes have no preferred edge direction and are exact mirror images
 about the rectangle's vertical centre line:
 - Gmsh's Delaunay algorithm (Mesh.Algorithm = 5) meshes the right half. Its edge directions
-  are spread evenly over 0-180 degrees; Frontal-Delaunay (6) gives, in a rectangle, a
-  near-equilateral lattice aligned with the faces (two thirds of the edges within 15 degrees
-  of 0, 60 or 120 degrees), i.e. preferred crack directions.
+  are spread evenly over 0-180 degrees (beam, 25 mm: 52 % of the edges within 15 degrees of
+  0, 60 or 120 degrees, 50 % for uniform directions); Frontal-Delaunay (6) gives, in a
+  rectangle, a near-equilateral lattice aligned with the faces (95 %), i.e. three preferred
+  crack directions.
 - the left half is a copy of it mirrored about x = 0 (Periodic Surface ... Affine), so a
   crack path on one side has its mirror image on the other. The price: the centre line is
   a straight line of edges (a vertical joint line through the whole depth at midspan).
