@@ -18,6 +18,7 @@ changed (or with --remesh). The scene is written to FILE (default: standard outp
 scene in parameters/) and names the meshes relative to FILE's folder.
 """
 import argparse
+import math
 import os
 import sys
 
@@ -45,6 +46,11 @@ arguments.add_argument("--element-size", type=float, default=0.025,
 arguments.add_argument("--output", default=None, help="scene file (default: standard output)")
 arguments.add_argument("--mesh-dir", default=os.path.join(PARAMETERS, "meshes"))
 arguments.add_argument("--remesh", action="store_true", help="run Gmsh even if the .msh exists")
+arguments.add_argument("--structured", action="store_true",
+                       help="the earlier generated rectangle meshes (every square split along "
+                       "the same diagonal; for comparison) instead of the Gmsh meshes")
+arguments.add_argument("--structured-steel", action="store_true",
+                       help="the Gmsh mesh for the beam only; the steel bodies as rectangles")
 args = arguments.parse_args()
 name = args.specimen
 specimen = SPECIMENS[name]
@@ -66,17 +72,64 @@ def mesh_of(body, description, half_width, height, element_size, bottom_marks=()
     return os.path.relpath(msh, scene_dir), count_triangles(msh)
 
 
-# beam: vertices where the supports (bottom) and the plate and hold-downs (top) end
-beam_mesh, beam_triangles = mesh_of(
-    "beam", "Toronto beam, 4.88 m x 410 mm, centred on midspan x = 0", 2.44, 0.41, h,
-    bottom_marks=(1.45, 1.55), top_marks=(0.15, 1.45, 1.55))
-plate_mesh, plate_triangles = mesh_of(
-    "plate", "impact plate, 300 x 50 mm, centred on x = 0", 0.15, 0.05, h)
-block_mesh, block_triangles = mesh_of(
-    "block", "support or hold-down block, 100 x 50 mm, centred on x = 0", 0.05, 0.05, h)
-weight_mesh, weight_triangles = mesh_of(
-    "weight", "drop-weight, 300 x 200 mm, centred on x = 0", 0.15, 0.2, 2 * h)
-n_triangles = beam_triangles + plate_triangles + 4 * block_triangles + weight_triangles
+def rectangle_body(lower_left, upper_right, element_size):
+    """The body entries of a generated rectangle mesh, and its number of triangles (cells per
+    direction rounded up, as source/mesh/body_mesh.cc does)."""
+    cells = [math.ceil((upper_right[i] - lower_left[i]) / element_size - 1e-9) for i in (0, 1)]
+    entries = (f"  set Lower left corner  = {lower_left[0]:g}, {lower_left[1]:g}\n"
+               f"  set Upper right corner = {upper_right[0]:g}, {upper_right[1]:g}\n"
+               f"  set Element size       = {element_size:g}\n")
+    return entries, 2 * cells[0] * cells[1]
+
+
+def gmsh_body(mesh_file, offset=None):
+    return (f"  set Mesh      = gmsh\n  set Mesh file = {mesh_file}\n" +
+            (f"  set Offset    = {offset}\n" if offset else ""))
+
+
+RECTANGLES = [("beam", (-2.44, 0), (2.44, 0.41), h), ("plate", (-0.15, 0.41), (0.15, 0.46), h),
+              ("weight", (-0.15, 0.461), (0.15, 0.661), 2 * h),
+              ("left_support", (-1.55, -0.05), (-1.45, 0), h), ("right_support", (1.45, -0.05), (1.55, 0), h),
+              ("left_hold", (-1.55, 0.41), (-1.45, 0.46), h), ("right_hold", (1.45, 0.41), (1.55, 0.46), h)]
+if args.structured:
+    body_entries = {}
+    n_triangles = 0
+    for body, lower_left, upper_right, size in RECTANGLES:
+        body_entries[body], count = rectangle_body(lower_left, upper_right, size)
+        n_triangles += count
+    mesh_comment = ("# Meshes: generated rectangles, every square split along the same diagonal (for\n"
+                    "# comparison with the shipped Gmsh meshes);\n# element size "
+                    f"{1e3 * h:g} mm ({format(n_triangles, ',').replace(',', ' ')} triangles; the drop-weight "
+                    f"{2e3 * h:g} mm).\n")
+else:
+    # beam: vertices where the supports (bottom) and the plate and hold-downs (top) end
+    beam_mesh, beam_triangles = mesh_of(
+        "beam", "Toronto beam, 4.88 m x 410 mm, centred on midspan x = 0", 2.44, 0.41, h,
+        bottom_marks=(1.45, 1.55), top_marks=(0.15, 1.45, 1.55))
+    plate_mesh, plate_triangles = mesh_of(
+        "plate", "impact plate, 300 x 50 mm, centred on x = 0", 0.15, 0.05, h)
+    block_mesh, block_triangles = mesh_of(
+        "block", "support or hold-down block, 100 x 50 mm, centred on x = 0", 0.05, 0.05, h)
+    weight_mesh, weight_triangles = mesh_of(
+        "weight", "drop-weight, 300 x 200 mm, centred on x = 0", 0.15, 0.2, 2 * h)
+    n_triangles = beam_triangles + plate_triangles + 4 * block_triangles + weight_triangles
+    body_entries = {"beam": gmsh_body(beam_mesh), "plate": gmsh_body(plate_mesh, "0, 0.41"),
+                    "weight": gmsh_body(weight_mesh, "0, 0.461"),
+                    "left_support": gmsh_body(block_mesh, "-1.5, -0.05"),
+                    "right_support": gmsh_body(block_mesh, "1.5, -0.05"),
+                    "left_hold": gmsh_body(block_mesh, "-1.5, 0.41"),
+                    "right_hold": gmsh_body(block_mesh, "1.5, 0.41")}
+    if args.structured_steel:
+        n_triangles = beam_triangles
+        for body, lower_left, upper_right, size in RECTANGLES[1:]:
+            body_entries[body], count = rectangle_body(lower_left, upper_right, size)
+            n_triangles += count
+    mesh_comment = ("# Meshes: Gmsh, unstructured (Delaunay) and mirror-symmetric about midspan, so that cracks\n"
+                    "# have no preferred direction or side (the .geo recipes beside the .msh files); element size\n"
+                    f"# {1e3 * h:g} mm ({format(n_triangles, ',').replace(',', ' ')} triangles; the drop-weight "
+                    f"{2e3 * h:g} mm).\n")
+    if args.structured_steel:
+        mesh_comment += "# The steel bodies: generated rectangles (--structured-steel).\n"
 spacing = specimen["stirrup_spacing"]
 # stirrups symmetric about midspan, none on it (s/2 + k s), at least 110 mm from the ends
 per_side = int((2.44 - 0.11 - spacing / 2) / spacing + 1e-9) + 1
@@ -107,10 +160,7 @@ scene = f"""# Toronto drop-weight test {name} (Saatci & Vecchio 2009), first imp
 # hold-downs are fixed 100 mm wide steel blocks; friction 0.3 at every contact;
 # E_c = 2 f_c / eps_0; G_f = 73 f_c^0.18 (fib MC 2010); c = 2 f_t; viscous damping 5e5 Pa s;
 # eps_sh, eps_u of the steels assumed; {interlock_comment}
-# Meshes: Gmsh, unstructured (Delaunay) and mirror-symmetric about midspan, so that cracks
-# have no preferred direction or side (the .geo recipes beside the .msh files); element size
-# {1e3 * h:g} mm ({format(n_triangles, ',').replace(',', ' ')} triangles; the drop-weight {2e3 * h:g} mm).
-{measured}set Name        = {scene_name}
+{mesh_comment}{measured}set Name        = {scene_name}
 set Materials   = concrete, steel
 set Bodies      = beam, plate, weight, left_support, right_support, left_hold, right_hold
 set Probes      = midspan_deflection
@@ -161,59 +211,39 @@ end
 
 subsection Body beam
   set Material  = concrete
-  set Mesh      = gmsh
-  set Mesh file = {beam_mesh}
-end
+{body_entries["beam"]}end
 
 subsection Body plate
   set Material  = steel
   set Role      = impact plate
-  set Mesh      = gmsh
-  set Mesh file = {plate_mesh}
-  set Offset    = 0, 0.41
-end
+{body_entries["plate"]}end
 
 subsection Body weight
   set Material         = steel
   set Role             = drop-weight
   set Mass             = 211
-  set Mesh             = gmsh
-  set Mesh file        = {weight_mesh}
-  set Offset           = 0, 0.461
   set Initial velocity = 0; -8
-end
+{body_entries["weight"]}end
 
 subsection Body left_support
   set Material  = steel
   set Role      = support
-  set Mesh      = gmsh
-  set Mesh file = {block_mesh}
-  set Offset    = -1.5, -0.05
-end
+{body_entries["left_support"]}end
 
 subsection Body right_support
   set Material  = steel
   set Role      = support
-  set Mesh      = gmsh
-  set Mesh file = {block_mesh}
-  set Offset    = 1.5, -0.05
-end
+{body_entries["right_support"]}end
 
 subsection Body left_hold
   set Material  = steel
   set Role      = hold-down
-  set Mesh      = gmsh
-  set Mesh file = {block_mesh}
-  set Offset    = -1.5, 0.41
-end
+{body_entries["left_hold"]}end
 
 subsection Body right_hold
   set Material  = steel
   set Role      = hold-down
-  set Mesh      = gmsh
-  set Mesh file = {block_mesh}
-  set Offset    = 1.5, 0.41
-end
+{body_entries["right_hold"]}end
 
 subsection Probe midspan_deflection
   set Selector  = nearest vertex
