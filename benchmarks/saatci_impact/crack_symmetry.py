@@ -4,8 +4,8 @@
 usage: crack_symmetry.py OUT_DIR [--time T] [--map] [--svg FILE]
   OUT_DIR  a run's output folder (breaks.csv, joints.pvd and its joints-*.vtu), or the
            .partial folder of a run still going (no breaks.csv yet)
-  --time   use the joints VTU written last at or before T seconds (default: the last one)
-           and the joints broken by then
+  --time   use the joints VTU nearest to T seconds (default: the last one) and the joints
+           broken by its time
   --map    also print a text map of the broken joints over the beam
   --svg    also draw the broken joints (positions of the VTU) into FILE
 
@@ -52,14 +52,13 @@ def read_breaks(out_dir, until):
 
 
 def joints_vtu_at(out_dir, time=None):
-    """(time, file) of the last record of joints.pvd at or before time (None: the last)."""
+    """(time, file) of the record of joints.pvd nearest to time (None: the last)."""
     pvd = open(os.path.join(out_dir, "joints.pvd")).read()
     records = [(float(t), f) for t, f in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd)]
-    if time is not None:
-        records = [r for r in records if r[0] <= time * (1 + 1e-6)]
     if not records:
         raise SystemExit(f"crack_symmetry.py: no record in {out_dir}/joints.pvd")
-    return records[-1][0], os.path.join(out_dir, records[-1][1])
+    chosen = records[-1] if time is None else min(records, key=lambda r: abs(r[0] - time))
+    return chosen[0], os.path.join(out_dir, chosen[1])
 
 
 def decode_data_array(text, kind, header_type):
