@@ -16,8 +16,8 @@ about the rectangle's vertical centre line:
 - extra boundary vertices where other bodies' edges touch (plate, supports, hold-downs) and
   a vertex at the bottom of the centre line (the midspan deflection probe).
 
-Meshes are written as MSH 2.2 (what deal.II's GridIn::read_msh reads) with the .geo recipe
-beside them; for a .geo that is unchanged and a .msh that exists, Gmsh is not run, so the
+Meshes are written as MSH 2.2 (what deal.II's GridIn::read_msh reads), without the $Periodic
+section (see drop_periodic_section), with the .geo recipe beside them; for a .geo that is unchanged and a .msh that exists, Gmsh is not run, so the
 shipped meshes are used as they are. Another Gmsh version may give another mesh: the shipped
 ones were made with Gmsh 4.8.4."""
 import os
@@ -92,7 +92,20 @@ def make_mesh(geo_path, geo_text, remesh=False):
         raise SystemExit(f"make_scene.py: {msh_path} must be made but gmsh is not installed")
     subprocess.run([gmsh, "-2", "-format", "msh22", "-o", msh_path, geo_path], check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    drop_periodic_section(msh_path)
     return msh_path
+
+
+def drop_periodic_section(msh_path):
+    """Removes the $Periodic section (the node pairs of the mirror copy): Gmsh writes its pairs
+    in an order that changes from run to run, and the reader does not use it; without it the
+    .msh is the same file on every run."""
+    text = open(msh_path).read()
+    start = text.find("$Periodic\n")
+    if start >= 0:
+        end = text.index("$EndPeriodic\n", start) + len("$EndPeriodic\n")
+        with open(msh_path, "w") as f:
+            f.write(text[:start] + text[end:])
 
 
 def count_triangles(msh_path):
