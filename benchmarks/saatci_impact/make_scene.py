@@ -8,6 +8,7 @@ first_impact_results.csv is quoted in the header.
 
 usage: make_scene.py SPECIMEN [AGGREGATE_SIZE=0.01] [END_TIME=0.03] [NAME=specimen in lower case]
                      [--element-size H=0.025] [--output FILE] [--mesh-dir DIR] [--remesh]
+                     [--structured | --structured-steel]
 (AGGREGATE_SIZE 0: no aggregate interlock, the paper's model)
 
 The bodies are unstructured, mirror-symmetric Gmsh meshes (symmetric_mesh.py): the beam at
@@ -15,7 +16,9 @@ element size H, the plate, supports and hold-downs at H, the drop-weight at 2 H.
 and .msh files go to DIR (default parameters/meshes, named after the body and its element
 size, e.g. beam_25mm.msh); Gmsh runs only for a mesh that is not there yet or whose .geo
 changed (or with --remesh). The scene is written to FILE (default: standard output, for a
-scene in parameters/) and names the meshes relative to FILE's folder.
+scene in parameters/) and names the meshes relative to FILE's folder. --structured: every body
+a generated rectangle as before (each square split along the same diagonal), for comparison;
+--structured-steel: only the steel bodies.
 """
 import argparse
 import math
