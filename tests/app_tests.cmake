@@ -175,6 +175,8 @@ rc_app_refused(io.gmsh_missing_node io 1 gmsh_missing_node.prm ""
 # What --validate can know before the first step (issue 13, item 2).
 rc_app_refused(io.overlap io 1 overlap.prm ""
                [[entry 'Body block, Body weight': bodies 'block' and 'weight' overlap, by up to 0\.02 m near \([^)]*\); bodies may touch but not overlap]])
+rc_app_refused(io.probe_far io 1 probe_far.prm ""
+               [[entry 'Probe top/Point': the vertex nearest to \(100 100\) is at \(0\.2 0\.1\), 141\.[0-9]* m away, farther than the size of the triangle there \(0\.07[0-9]* m\): the point lies outside the bodies]])
 rc_app_refused(io.duplicate_subsection io 1 duplicate_subsection.prm ""
                [[entry 'Material concrete': subsection opened again on line 45 \(first on line 17\)]])
 rc_app_refused(io.duplicate_entry io 1 duplicate_entry.prm ""
@@ -200,7 +202,7 @@ rc_app_test(io.preserve_output io preserve_output.cmake -DSCENE_DIR=${RC_APP_BAD
 # Only folders rc_fdem wrote (marker .rc_fdem-output) are replaced; a lock keeps runs
 # apart (tests/scripts/output_folder.cmake describes each case).
 foreach(case user_file foreign_folder added_file trailing_slash dot scene_folder device
-             lock_held stale_lock rerun)
+             parent_is_file lock_held stale_lock rerun)
   rc_app_test(io.output_folder.${case} io output_folder.cmake -DSCENE=${RC_APP_BAD}/valid.prm
               -DCASE=${case})
 endforeach()

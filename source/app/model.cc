@@ -232,6 +232,39 @@ namespace rc_fdem::app
           }
     }
 
+    /**
+     * A nearest-vertex selector takes the nearest vertex however far it is: a point
+     * farther from it than the size of the triangle there lies outside the bodies
+     * (a slip of units or of coordinates), and is refused.
+     */
+    void
+    check_snap_distance(const loading::NodeSelector &selector, const std::vector<unsigned int> &nodes,
+                        const Model &model, const std::string &file, const std::string &section)
+    {
+      if (selector.kind != loading::NodeSelector::Kind::nearest_vertex || nodes.empty())
+        return;
+      const auto        &mesh = model.mesh;
+      const unsigned int i    = nodes.front();
+      const unsigned int e    = i % mesh.n_triangles; // the triangle owning node i
+      double             size = 0.0;
+      for (unsigned int a = 0; a < 3; ++a)
+        {
+          const unsigned int p = mesh.node(e, a), q = mesh.node(e, (a + 1) % 3);
+          size = std::max(size, std::hypot(mesh.reference_x[q] - mesh.reference_x[p],
+                                           mesh.reference_y[q] - mesh.reference_y[p]));
+        }
+      const double distance = std::hypot(selector.point[0] - mesh.reference_x[i],
+                                         selector.point[1] - mesh.reference_y[i]);
+      if (distance <= size)
+        return;
+      std::ostringstream problem;
+      problem << "the vertex nearest to (" << selector.point << ") is at (" << mesh.reference_x[i]
+              << " " << mesh.reference_y[i] << "), " << distance
+              << " m away, farther than the size of the triangle there (" << size
+              << " m): the point lies outside the bodies";
+      throw InputError(file, section + "/Point", problem.str());
+    }
+
     void
     apply_initial_velocities(const Scene &scene, Model &model)
     {
@@ -286,7 +319,10 @@ namespace rc_fdem::app
 
     model.constraints = scene.constraints;
     for (auto &c : model.constraints)
-      c.apply(model.mesh, model.state, scene.file, "Constraint " + c.name);
+      {
+        c.apply(model.mesh, model.state, scene.file, "Constraint " + c.name);
+        check_snap_distance(c.selector, c.nodes, model, scene.file, "Constraint " + c.name);
+      }
     // supports and hold-downs: fixed in space, rigid
     for (unsigned int i = 0; i < model.mesh.n_nodes(); ++i)
       if (scene.bodies[model.mesh.triangle_body[i % model.mesh.n_triangles]].fixed())
@@ -296,7 +332,11 @@ namespace rc_fdem::app
         }
     model.probes = scene.probes;
     for (auto &p : model.probes)
-      p.setup(model.mesh, scene.file, "Probe " + p.name);
+      {
+        p.setup(model.mesh, scene.file, "Probe " + p.name);
+        if (p.quantity != output::Probe::Quantity::reaction)
+          check_snap_distance(p.selector, p.nodes, model, scene.file, "Probe " + p.name);
+      }
 
     model.gravity   = scene.gravity;
     model.gravity_x = scene.gravity ? scene.gravity_x : 0.0;

@@ -16,6 +16,8 @@
 #   dot              Directory = . : exit 1, nothing written.
 #   scene_folder     Directory = the scene file's folder: exit 1, nothing written.
 #   device           Directory = /dev/null : exit 1, /dev/null still a character device.
+#   parent_is_file   Directory = out/notes.txt/result, out/notes.txt a file: exit 1 before
+#                    the run (the folder cannot be made), nothing written.
 #   lock_held        out/result.lock holds the id of a live process (1): exit 1 naming the
 #                    process; lock and folder unchanged.
 #   stale_lock       out/result.lock of a process that does not exist: the run takes the
@@ -105,6 +107,12 @@ elseif(CASE STREQUAL "device")
   if(IS_DIRECTORY "/dev/null" OR EXISTS "/dev/null.partial")
     message(FATAL_ERROR "/dev/null was replaced")
   endif()
+
+elseif(CASE STREQUAL "parent_is_file")
+  write_scene("out/notes.txt/result" scene)
+  file(WRITE "${run_dir}/out/notes.txt" "the user's notes\n")
+  rc_snapshot("${run_dir}" before)
+  expect_refused("${scene}" "'out/notes.txt' is not a folder, so 'out/notes.txt/result' cannot be made in it" "${before}")
 
 elseif(CASE STREQUAL "lock_held")
   write_scene("out/result" scene)
