@@ -123,7 +123,6 @@ namespace rc_fdem::joints
     alignas(64) double opening[2][chunk], sliding[2][chunk];
     alignas(64) double normal[2][chunk], shear[2][chunk];
     alignas(64) bool   below_elastic_limits[2][chunk];
-    unsigned int       fully_broken[chunk], n_fully_broken = 0; // measured in face A's frame
 
     // 1. Frame and separations; the tractions of intact points below their limits.
 #pragma omp simd
@@ -154,29 +153,7 @@ namespace rc_fdem::joints
     //    structs stops GCC from vectorising loop 1.)
     const double inv_dt = 1.0 / dt;
     for (unsigned int i = 0; i < n; ++i)
-      {
-        // Broken at both points, the joint is only the faces' compression, and the
-        // mid-line frame is no frame for it: a fragment that turns about the joint
-        // makes the faces antiparallel, the mid-line vanishes and its normal flips
-        // (the 600 kg SS1a blow-up, doc/verification_stability.md 3). Face A's own
-        // frame cannot flip: B's points are pressed out of A's face line.
-        if (is_broken(points[2 * i].law) && is_broken(points[2 * i + 1].law))
-          {
-            const double ax = x[na1[i]] - x[na0[i]], ay = y[na1[i]] - y[na0[i]];
-            const double inv_length = 1.0 / std::sqrt(ax * ax + ay * ay);
-            const double tx = ax * inv_length, ty = ay * inv_length;
-            const double d0x = x[nb0[i]] - x[na0[i]], d0y = y[nb0[i]] - y[na0[i]];
-            const double d1x = x[nb1[i]] - x[na1[i]], d1y = y[nb1[i]] - y[na1[i]];
-            tangent_x[i] = tx, tangent_y[i] = ty;
-            fully_broken[n_fully_broken++] = i;
-            for (unsigned int p = 0; p < 2; ++p)
-              {
-                const double w  = p == 0 ? w0 : w1;
-                const double dx = w * d0x + (1.0 - w) * d1x, dy = w * d0y + (1.0 - w) * d1y;
-                opening[p][i] = dx * ty - dy * tx, sliding[p][i] = dx * tx + dy * ty;
-              }
-          }
-        for (unsigned int p = 0; p < 2; ++p)
+      for (unsigned int p = 0; p < 2; ++p)
         {
           ConcreteJointPoint &point = points[2 * i + p];
           if (below_elastic_limits[p][i] && point.law.damage == 0.0)
@@ -215,7 +192,6 @@ namespace rc_fdem::joints
               result.recoverable += 0.5 * area[i] * psi;
             }
         }
-      }
 
     // 3. Forces into the slots: (sigma n + tau t) x area / 2 per point, shared by the ends.
 #pragma omp simd
@@ -237,24 +213,6 @@ namespace rc_fdem::joints
         sx[sa1[i]] = f1x, sy[sa1[i]] = f1y;
         sx[sb0[i]] = -f0x, sy[sb0[i]] = -f0y;
         sx[sb1[i]] = -f1x, sy[sb1[i]] = -f1y;
-      }
-
-    // 3b. A fully broken joint's face-A frame turns with face A, so the compression
-    //     energy k o^2 / 2 also depends on A's direction: d o / d theta = sliding. Its
-    //     gradient adds a couple on A's ends, -c n at a0 and +c n at a1 with
-    //     c = sum over the points of (area / 2) sigma sliding / L, which balances the
-    //     couple of the faces' forces offset by the sliding. Without it the joint did
-    //     work the ledger did not see, and a plug sliding under the plate gained energy.
-    for (unsigned int k = 0; k < n_fully_broken; ++k)
-      {
-        const unsigned int i  = fully_broken[k];
-        const double       ax = x[na1[i]] - x[na0[i]], ay = y[na1[i]] - y[na0[i]];
-        const double       inv_length = 1.0 / std::sqrt(ax * ax + ay * ay);
-        const double       c = 0.5 * area[i] * inv_length *
-                         (normal[0][i] * sliding[0][i] + normal[1][i] * sliding[1][i]);
-        const double nx = tangent_y[i], ny = -tangent_x[i];
-        sx[sa0[i]] -= c * nx, sy[sa0[i]] -= c * ny;
-        sx[sa1[i]] += c * nx, sy[sa1[i]] += c * ny;
       }
 
     // 4. Work of the step and the points' new last values, summed in joint order
