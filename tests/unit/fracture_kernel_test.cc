@@ -444,3 +444,50 @@ TEST(FractureKernel, BrokenJointStaysWhileItsFacesCrossNearAnEnd)
   first.law.damage = 0.99;
   EXPECT_FALSE(joints::is_removable(first, second));
 }
+
+// Broken and closed, the joint is the potential (area / 2) (p_n / h) o^2 / 2 per point,
+// o measured in the frame of the faces' mid-line, which turns with the four nodes; its
+// forces must be that potential's gradient, also with the faces slid and turned (the
+// frame term, a couple, included), or a sliding, pressed crack does work the ledger
+// does not see (doc/verification_stability.md 3). Fails without the couple.
+TEST(FractureKernel, BrokenClosedJointForcesAreTheGradientOfItsEnergy)
+{
+  OneJoint     j;
+  const double slip = 5.0 * joints::shear_critical_slip(j.group->law, j.h);
+  for (int k = 1; k <= 400; ++k)
+    j.impose(-1e-6, slip * k / 400);
+  ASSERT_TRUE(joints::is_broken(j.group->points[0].law) && joints::is_broken(j.group->points[1].law));
+  // a general pose: B pressed in by different amounts at its ends and slid; A turned
+  const auto  &J = j.group->joints;
+  auto        &s = j.model.state;
+  const double L = std::hypot(j.x0[J.node_a1[0]] - j.x0[J.node_a0[0]], j.y0[J.node_a1[0]] - j.y0[J.node_a0[0]]);
+  s.x[J.node_b0[0]] += -3e-6 * j.nx + 0.2 * L * j.tx, s.y[J.node_b0[0]] += -3e-6 * j.ny + 0.2 * L * j.ty;
+  s.x[J.node_b1[0]] += -1e-6 * j.nx + 0.2 * L * j.tx, s.y[J.node_b1[0]] += -1e-6 * j.ny + 0.2 * L * j.ty;
+  s.x[J.node_a1[0]] += 2e-6 * j.nx, s.y[J.node_a1[0]] += 2e-6 * j.ny;
+  const auto energy = [&] {
+    return j.group->pass_with_energy(0, J.n_joints, *j.group, s, j.model.slots, 1e-7).recoverable;
+  };
+  energy();
+  const unsigned int nodes[4] = {J.node_a0[0], J.node_a1[0], J.node_b0[0], J.node_b1[0]};
+  const unsigned int slots[4] = {J.slot_a0[0], J.slot_a1[0], J.slot_b0[0], J.slot_b1[0]};
+  double fx[4], fy[4], largest = 0.0;
+  for (unsigned int k = 0; k < 4; ++k)
+    {
+      fx[k] = j.model.slots.fx[slots[k]], fy[k] = j.model.slots.fy[slots[k]];
+      largest = std::max({largest, std::abs(fx[k]), std::abs(fy[k])});
+    }
+  ASSERT_GT(largest, 0.0);
+  const double eps = 1e-9; // m, against openings of micrometres
+  for (unsigned int k = 0; k < 4; ++k)
+    for (double *coordinate : {&s.x[nodes[k]], &s.y[nodes[k]]})
+      {
+        const double keep = *coordinate;
+        *coordinate       = keep + eps;
+        const double up   = energy();
+        *coordinate       = keep - eps;
+        const double down = energy();
+        *coordinate       = keep;
+        const double force = coordinate == &s.x[nodes[k]] ? fx[k] : fy[k];
+        EXPECT_NEAR(force, -(up - down) / (2.0 * eps), 1e-4 * largest) << "node " << k;
+      }
+}

@@ -209,10 +209,18 @@ namespace rc_fdem::joints
             f0x += w * Fx, f0y += w * Fy;
             f1x += (1.0 - w) * Fx, f1y += (1.0 - w) * Fy;
           }
-        sx[sa0[i]] = f0x, sy[sa0[i]] = f0y;
-        sx[sa1[i]] = f1x, sy[sa1[i]] = f1y;
-        sx[sb0[i]] = -f0x, sy[sb0[i]] = -f0y;
-        sx[sb1[i]] = -f1x, sy[sb1[i]] = -f1y;
+        // the frame turns with the mid-line m: dW/dtheta = sum (area/2)(sigma s - tau o);
+        // its gradient is -/+ C n / (2 |m|) at the first / second ends of both faces
+        const double mx = 0.5 * (x[na1[i]] + x[nb1[i]] - x[na0[i]] - x[nb0[i]]);
+        const double my = 0.5 * (y[na1[i]] + y[nb1[i]] - y[na0[i]] - y[nb0[i]]);
+        const double C  = half_area * (normal[0][i] * sliding[0][i] - shear[0][i] * opening[0][i] +
+                                      normal[1][i] * sliding[1][i] - shear[1][i] * opening[1][i]);
+        const double k  = 0.5 * C / std::sqrt(mx * mx + my * my);
+        const double cx = k * ty, cy = -k * tx; // k n
+        sx[sa0[i]] = f0x - cx, sy[sa0[i]] = f0y - cy;
+        sx[sa1[i]] = f1x + cx, sy[sa1[i]] = f1y + cy;
+        sx[sb0[i]] = -f0x - cx, sy[sb0[i]] = -f0y - cy;
+        sx[sb1[i]] = -f1x + cx, sy[sb1[i]] = -f1y + cy;
       }
 
     // 4. Work of the step and the points' new last values, summed in joint order
