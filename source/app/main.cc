@@ -27,24 +27,6 @@ namespace
     "exit status: 0 done, 1 input error, 2 usage error, 3 the run failed\n";
 
   // deal.II's message on one line, without its stack trace and source location.
-  std::string
-  short_message(const dealii::ExceptionBase &e)
-  {
-    std::ostringstream info;
-    e.print_info(info);
-    std::string line;
-    for (const char c : info.str())
-      if (c == '\n' || c == '\t' || c == ' ')
-        {
-          if (!line.empty() && line.back() != ' ')
-            line += ' ';
-        }
-      else
-        line += c;
-    while (!line.empty() && line.back() == ' ')
-      line.pop_back();
-    return line;
-  }
 }
 
 int
@@ -158,7 +140,7 @@ main(int argc, char **argv)
     }
   catch (const dealii::ExceptionBase &e)
     {
-      std::cerr << "rc_fdem: error: " << short_message(e) << '\n';
+      std::cerr << "rc_fdem: error: " << app::deal_ii_message(e) << '\n';
       return 3;
     }
   catch (const std::bad_alloc &)

@@ -118,27 +118,6 @@ namespace rc_fdem::app
     }
 
 
-    // deal.II's message without its header of source files and line numbers.
-    std::string
-    parse_error_text(const dealii::ExceptionBase &e)
-    {
-      std::ostringstream info;
-      e.print_info(info);
-      std::string text = info.str();
-      // One line, single spaces.
-      std::string line;
-      for (const char c : text)
-        if (c == '\n' || c == ' ' || c == '\t')
-          {
-            if (!line.empty() && line.back() != ' ')
-              line += ' ';
-          }
-        else
-          line += c;
-      while (!line.empty() && line.back() == ' ')
-        line.pop_back();
-      return line;
-    }
 
     void
     parse_file(ParameterHandler &prm, const std::string &file, const bool skip_undefined)
@@ -149,7 +128,7 @@ namespace rc_fdem::app
         }
       catch (const dealii::ExceptionBase &e)
         {
-          throw InputError(file, "", parse_error_text(e));
+          throw InputError(file, "", deal_ii_message(e));
         }
     }
 
@@ -190,7 +169,7 @@ namespace rc_fdem::app
         }
       catch (const dealii::ExceptionBase &e)
         {
-          throw InputError(file, entry, what + parse_error_text(e));
+          throw InputError(file, entry, what + deal_ii_message(e));
         }
       catch (const std::exception &e)
         {
@@ -355,6 +334,28 @@ namespace rc_fdem::app
         }
     }
   } // namespace
+
+  // deal.II's message without its header of source files and line numbers.
+  std::string
+  deal_ii_message(const dealii::ExceptionBase &e)
+  {
+    std::ostringstream info;
+    e.print_info(info);
+    std::string text = info.str();
+    // One line, single spaces.
+    std::string line;
+    for (const char c : text)
+      if (c == '\n' || c == ' ' || c == '\t')
+        {
+          if (!line.empty() && line.back() != ' ')
+            line += ' ';
+        }
+      else
+        line += c;
+    while (!line.empty() && line.back() == ' ')
+      line.pop_back();
+    return line;
+  }
 
   void
   print_parameters(std::ostream &out)

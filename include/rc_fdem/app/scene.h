@@ -14,6 +14,11 @@
 #include <string>
 #include <vector>
 
+namespace dealii
+{
+  class ExceptionBase;
+}
+
 namespace rc_fdem::app
 {
   /**
@@ -104,4 +109,7 @@ namespace rc_fdem::app
   /** Every entry a scene may have, with documentation, units and defaults. */
   void
   print_parameters(std::ostream &out);
+  /** deal.II's message of `e` on one line, without its header of source files and lines. */
+  std::string
+  deal_ii_message(const dealii::ExceptionBase &e);
 } // namespace rc_fdem::app
