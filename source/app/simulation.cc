@@ -294,6 +294,8 @@ namespace rc_fdem::app
         }
         std::vector<double>   probe_values(m.probes.size());
         output::ProgressMeter progress(n_steps, dt, progress_interval);
+        try
+        {
         for (unsigned long s = 0; s < n_steps; ++s)
           {
             if (s % history_every == 0 || s + 1 == n_steps)
@@ -353,6 +355,25 @@ namespace rc_fdem::app
               write_vtu(solver.time());
             if (progress.due(s + 1) && s + 1 != n_steps)
               log.print(progress.line(s + 1, solver.time()));
+          }
+        }
+        catch (const std::exception &e)
+          {
+            // The state the run failed in, for ParaView (in '<dir>.failed'), and where
+            // it failed for errors of the passes (a detector's non-finite box, say),
+            // which know neither the time nor the site.
+            try
+              {
+                write_vtu(solver.time());
+              }
+            catch (const std::exception &)
+              {
+                // the reason below matters more than the picture
+              }
+            if (dynamic_cast<const RunError *>(&e) || dynamic_cast<const InputError *>(&e))
+              throw;
+            throw RunError(std::string(e.what()) + " (in the step from t = " +
+                           seconds(solver.time()) + ")" + solver.failure_site());
           }
         const double wall_in_steps =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

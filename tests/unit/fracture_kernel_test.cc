@@ -409,6 +409,17 @@ TEST(FractureKernel, FastPassIsBitIdenticalToThePerPointLaw)
           const auto &after = group.points[q];
           joints::ConcreteJointState law_state = before[q].law;
           const bool fast = law_state.damage == 0.0;
+          { // faces turned apart past the limit: broken by the pass before the law runs
+            const auto        &J = group.joints;
+            const unsigned int i = q / 2;
+            const double ax = m.state.x[J.node_a1[i]] - m.state.x[J.node_a0[i]];
+            const double ay = m.state.y[J.node_a1[i]] - m.state.y[J.node_a0[i]];
+            const double bx = m.state.x[J.node_b1[i]] - m.state.x[J.node_b0[i]];
+            const double by = m.state.y[J.node_b1[i]] - m.state.y[J.node_b0[i]];
+            if (ax * bx + ay * by < joints::detail::cos_turn_limit *
+                                      std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by)))
+              law_state.damage = 1.0;
+          }
           const auto t = joints::evaluate_concrete_joint(group.law, h[q / 2], after.opening,
                                                          after.sliding, 1.0, law_state);
           ASSERT_EQ(std::memcmp(&t.normal, &after.normal_traction, sizeof(double)), 0) << q;
@@ -445,18 +456,89 @@ TEST(FractureKernel, BrokenJointStaysWhileItsFacesCrossNearAnEnd)
   EXPECT_FALSE(joints::is_removable(first, second));
 }
 
+namespace
+{
+  /**
+   * The joint's forces in the slots against the central difference of its
+   * recoverable energy at every coordinate of its four nodes (eps in metres).
+   */
+  void
+  expect_forces_are_the_energy_gradient(OneJoint &j, const double eps)
+  {
+    const auto &J      = j.group->joints;
+    auto       &s      = j.model.state;
+    const auto  energy = [&] {
+      return j.group->pass_with_energy(0, J.n_joints, *j.group, s, j.model.slots, 1e-7).recoverable;
+    };
+    energy();
+    const unsigned int nodes[4] = {J.node_a0[0], J.node_a1[0], J.node_b0[0], J.node_b1[0]};
+    const unsigned int slots[4] = {J.slot_a0[0], J.slot_a1[0], J.slot_b0[0], J.slot_b1[0]};
+    double fx[4], fy[4], largest = 0.0;
+    for (unsigned int k = 0; k < 4; ++k)
+      {
+        fx[k] = j.model.slots.fx[slots[k]], fy[k] = j.model.slots.fy[slots[k]];
+        largest = std::max({largest, std::abs(fx[k]), std::abs(fy[k])});
+      }
+    ASSERT_GT(largest, 0.0);
+    for (unsigned int k = 0; k < 4; ++k)
+      for (double *coordinate : {&s.x[nodes[k]], &s.y[nodes[k]]})
+        {
+          const double keep = *coordinate;
+          *coordinate       = keep + eps;
+          const double up   = energy();
+          *coordinate       = keep - eps;
+          const double down = energy();
+          *coordinate       = keep;
+          const double force = coordinate == &s.x[nodes[k]] ? fx[k] : fy[k];
+          EXPECT_NEAR(force, -(up - down) / (2.0 * eps), 1e-4 * largest) << "node " << k;
+        }
+  }
+
+  /** Breaks the joint in sliding under a slight compression. */
+  void
+  break_in_compressed_sliding(OneJoint &j)
+  {
+    const double slip = 5.0 * joints::shear_critical_slip(j.group->law, j.h);
+    for (int k = 1; k <= 400; ++k)
+      j.impose(-1e-6, slip * k / 400);
+    ASSERT_TRUE(joints::is_broken(j.group->points[0].law) && joints::is_broken(j.group->points[1].law));
+  }
+} // namespace
+
+// Intact and elastic, the joint is a potential in the separations measured in the frame
+// of the faces' mid-line, which turns with the four nodes; its forces must be that
+// potential's gradient with the faces slid, pressed and turned, the frame's couple
+// -/+ C n / (2 |m|) included (doc/theory/concrete_joint.md 11). Fails without the couple.
+TEST(FractureKernel, IntactJointForcesAreTheGradientOfItsEnergy)
+{
+  // unequal penalties (with p_n = p_t the couple of a closed joint vanishes identically)
+  // and a soft p_t, so that the elastic slip is a fair part of the edge (the couple is
+  // of the order of slip / edge length of the forces)
+  OneJoint    j(" set Joint normal penalty = 3e11\n set Joint tangential penalty = 1e9\n");
+  const auto &law = j.group->law;
+  const auto &J   = j.group->joints;
+  auto       &s   = j.model.state;
+  // within the elastic limits: no damage, the compression and the shear penalty
+  const double opening = 0.1 * law.tensile_limit_per_size * j.h;
+  const double slip    = 0.2 * law.cohesion * j.h / law.tangential_penalty;
+  s.x[J.node_b0[0]] += -2.0 * opening * j.nx + slip * j.tx, s.y[J.node_b0[0]] += -2.0 * opening * j.ny + slip * j.ty;
+  s.x[J.node_b1[0]] += 1.0 * opening * j.nx + 3.0 * slip * j.tx;
+  s.y[J.node_b1[0]] += 1.0 * opening * j.ny + 3.0 * slip * j.ty;
+  s.x[J.node_a1[0]] += 0.5 * opening * j.nx, s.y[J.node_a1[0]] += 0.5 * opening * j.ny;
+  expect_forces_are_the_energy_gradient(j, 1e-3 * opening);
+  EXPECT_EQ(j.group->points[0].law.damage, 0.0);
+  EXPECT_EQ(j.group->points[1].law.damage, 0.0);
+}
+
 // Broken and closed, the joint is the potential (area / 2) (p_n / h) o^2 / 2 per point,
-// o measured in the frame of the faces' mid-line, which turns with the four nodes; its
-// forces must be that potential's gradient, also with the faces slid and turned (the
-// frame term, a couple, included), or a sliding, pressed crack does work the ledger
-// does not see (doc/verification_stability.md 3). Fails without the couple.
+// o measured in face A's frame (it cannot flip: see the next test); its forces must be
+// that potential's gradient, also with the faces slid and turned (the couple of face
+// A's turning frame included), or a sliding, pressed crack does work the ledger does
+// not see (doc/verification_stability.md 3). Fails without the face-A couple.
 TEST(FractureKernel, BrokenClosedJointForcesAreTheGradientOfItsEnergy)
 {
-  OneJoint     j;
-  const double slip = 5.0 * joints::shear_critical_slip(j.group->law, j.h);
-  for (int k = 1; k <= 400; ++k)
-    j.impose(-1e-6, slip * k / 400);
-  ASSERT_TRUE(joints::is_broken(j.group->points[0].law) && joints::is_broken(j.group->points[1].law));
+  OneJoint j;
+  break_in_compressed_sliding(j);
   // a general pose: B pressed in by different amounts at its ends and slid; A turned
   const auto  &J = j.group->joints;
   auto        &s = j.model.state;
@@ -464,30 +546,212 @@ TEST(FractureKernel, BrokenClosedJointForcesAreTheGradientOfItsEnergy)
   s.x[J.node_b0[0]] += -3e-6 * j.nx + 0.2 * L * j.tx, s.y[J.node_b0[0]] += -3e-6 * j.ny + 0.2 * L * j.ty;
   s.x[J.node_b1[0]] += -1e-6 * j.nx + 0.2 * L * j.tx, s.y[J.node_b1[0]] += -1e-6 * j.ny + 0.2 * L * j.ty;
   s.x[J.node_a1[0]] += 2e-6 * j.nx, s.y[J.node_a1[0]] += 2e-6 * j.ny;
-  const auto energy = [&] {
-    return j.group->pass_with_energy(0, J.n_joints, *j.group, s, j.model.slots, 1e-7).recoverable;
+  expect_forces_are_the_energy_gradient(j, 1e-9); // against openings of micrometres
+  EXPECT_TRUE(j.group->points[0].in_face_a_frame && j.group->points[1].in_face_a_frame);
+}
+
+// The mechanism of the 600 kg blow-up (doc/verification_stability.md 3): a joint broken
+// under compression stays in the loop while one end is closed; its fragment then turned
+// about the joint until the faces were antiparallel. In the mid-line frame the mid-line
+// vanishes there and its normal flips: the compression penalty acted on an opening of
+// -40 mm, 7.6e7 J in one step. A joint broken at both points measures its separations
+// in face A's frame, which cannot flip.
+TEST(FractureKernel, BrokenJointTurnedAboutItsEndMeasuresInFaceAFrame)
+{
+  OneJoint j;
+  break_in_compressed_sliding(j);
+  const auto        &J     = j.group->joints;
+  const unsigned int pivot = J.node_b0[0];
+  const double       px = j.x0[pivot], py = j.y0[pivot];
+  const double       L  = std::hypot(j.x0[J.node_a1[0]] - j.x0[J.node_a0[0]],
+                                     j.y0[J.node_a1[0]] - j.y0[J.node_a0[0]]);
+  // turn triangle B rigidly about its first joint end
+  const auto turn_b = [&](const double angle) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    for (const unsigned int i : j.side_b)
+      {
+        const double dx = j.x0[i] - px, dy = j.y0[i] - py;
+        j.model.state.x[i] = px + c * dx - s * dy;
+        j.model.state.y[i] = py + s * dx + c * dy;
+      }
+    j.group->pass(0, J.n_joints, *j.group, j.model.state, j.model.slots, 1e-7);
   };
-  energy();
+  turn_b(1e-3);
+  const double sign = j.group->points[1].opening < 0.0 ? 1.0 : -1.0; // the sense that closes
+  // 5 degrees: the far Gauss point (1 - w1 of the way along) is pressed in by that much
+  turn_b(sign * 5.0 * M_PI / 180.0);
+  const double far = (1.0 - joints::gauss_weight_first_end[1]) * L;
+  EXPECT_NEAR(j.group->points[1].opening, -far * std::sin(5.0 * M_PI / 180.0), 1e-3 * far);
+  // closed along the edge from the pivot (e0 = 0) to e1 = -L sin 5 deg: dE/de1 = (k A / 2)(2 e1 / 3)
+  const double kn = j.group->law.normal_penalty / j.h;
+  const double e1 = -L * std::sin(5.0 * M_PI / 180.0);
+  EXPECT_NEAR(j.group->points[1].end_opening, e1, 1e-9 * L);
+  EXPECT_NEAR(j.group->points[1].end_force, 0.5 * kn * j.area * 2.0 * e1 / 3.0,
+              1e-6 * std::abs(kn * j.area * e1));
+  // 179 degrees the other way (swung out): B lies along A's line beyond the pivot; in
+  // the mid-line frame this read an overlap of the order of L
+  turn_b(-sign * 179.0 * M_PI / 180.0);
+  for (unsigned int p = 0; p < 2; ++p)
+    {
+      EXPECT_LT(std::abs(j.group->points[p].opening), 0.02 * L);
+      EXPECT_TRUE(std::isfinite(j.group->points[p].normal_traction));
+    }
+  const auto f = j.force_on_a();
+  EXPECT_LT(std::hypot(f.first, f.second), kn * 0.02 * L * j.area);
+}
+
+// The step in which a joint goes over to face A's frame: its last separations were
+// measured in the mid-line frame, which differs from face A's when the faces are turned
+// against each other and slid. The pass's work (trapezoid of tractions over separation
+// increments) must stay the work its forces do on the nodes (trapezoid of forces over
+// displacements), in that step too: the last separations are moved into the new frame.
+TEST(FractureKernel, WorkStaysTheForcesWorkWhenTheJointGoesOverToFaceAFrame)
+{
+  OneJoint     j;
+  const auto  &J = j.group->joints;
+  auto        &s = j.model.state;
+  const double L = std::hypot(j.x0[J.node_a1[0]] - j.x0[J.node_a0[0]], j.y0[J.node_a1[0]] - j.y0[J.node_a0[0]]);
   const unsigned int nodes[4] = {J.node_a0[0], J.node_a1[0], J.node_b0[0], J.node_b1[0]};
   const unsigned int slots[4] = {J.slot_a0[0], J.slot_a1[0], J.slot_b0[0], J.slot_b1[0]};
-  double fx[4], fy[4], largest = 0.0;
-  for (unsigned int k = 0; k < 4; ++k)
-    {
-      fx[k] = j.model.slots.fx[slots[k]], fy[k] = j.model.slots.fy[slots[k]];
-      largest = std::max({largest, std::abs(fx[k]), std::abs(fy[k])});
-    }
-  ASSERT_GT(largest, 0.0);
-  const double eps = 1e-9; // m, against openings of micrometres
-  for (unsigned int k = 0; k < 4; ++k)
-    for (double *coordinate : {&s.x[nodes[k]], &s.y[nodes[k]]})
+  // B turned by phi about the joint's middle, pressed in by 1 um and slid along t by
+  // up to 0.2 L: the joint breaks early on and is then a sliding, pressed crack
+  const double phi = 1e-4, cx = 0.5 * (j.x0[J.node_b0[0]] + j.x0[J.node_b1[0]]);
+  const double cy = 0.5 * (j.y0[J.node_b0[0]] + j.y0[J.node_b1[0]]);
+  const auto   pose = [&](const double slide) {
+    for (const unsigned int i : j.side_b)
       {
-        const double keep = *coordinate;
-        *coordinate       = keep + eps;
-        const double up   = energy();
-        *coordinate       = keep - eps;
-        const double down = energy();
-        *coordinate       = keep;
-        const double force = coordinate == &s.x[nodes[k]] ? fx[k] : fy[k];
-        EXPECT_NEAR(force, -(up - down) / (2.0 * eps), 1e-4 * largest) << "node " << k;
+        const double dx = j.x0[i] - cx, dy = j.y0[i] - cy;
+        s.x[i] = cx + dx - phi * dy - 1e-6 * j.nx + slide * j.tx;
+        s.y[i] = cy + dy + phi * dx - 1e-6 * j.ny + slide * j.ty;
       }
+  };
+  std::vector<double> last_x(4), last_y(4), last_fx(4, 0.0), last_fy(4, 0.0);
+  double pass_work = 0.0, nodal_work = 0.0, largest_step_work = 0.0, largest_mismatch = 0.0;
+  bool   switched_in_the_path = false;
+  const int n = 4000;
+  for (int k = 0; k <= n; ++k)
+    {
+      pose(0.2 * L * k / n);
+      const bool before = j.group->points[0].in_face_a_frame;
+      const double w = j.group->pass(0, J.n_joints, *j.group, s, j.model.slots, 1e-7).work;
+      double step_nodal = 0.0;
+      for (unsigned int a = 0; a < 4; ++a)
+        {
+          const double fx = j.model.slots.fx[slots[a]], fy = j.model.slots.fy[slots[a]];
+          if (k > 0) // the work done on the joint: minus its forces' work on the nodes
+            step_nodal -= 0.5 * ((fx + last_fx[a]) * (s.x[nodes[a]] - last_x[a]) +
+                                 (fy + last_fy[a]) * (s.y[nodes[a]] - last_y[a]));
+          last_fx[a] = fx, last_fy[a] = fy, last_x[a] = s.x[nodes[a]], last_y[a] = s.y[nodes[a]];
+        }
+      if (k == 0)
+        continue; // the first pass starts from the undeformed joint
+      switched_in_the_path |= !before && j.group->points[0].in_face_a_frame;
+      pass_work += w, nodal_work += step_nodal;
+      largest_step_work = std::max(largest_step_work, std::abs(w));
+      largest_mismatch  = std::max(largest_mismatch, std::abs(w - step_nodal));
+    }
+  ASSERT_TRUE(switched_in_the_path);
+  EXPECT_GT(pass_work, 0.0);
+  EXPECT_NEAR(pass_work, nodal_work, 1e-4 * pass_work);
+  EXPECT_LT(largest_mismatch, 1e-3 * largest_step_work);
+}
+
+// The edge's compression of a broken joint, I = integral of min(e, 0)^2 along the edge:
+// the closed forms against a numerical integral, and their derivatives against central
+// differences, on both sides of the switch between the closed and the part-closed form.
+TEST(FractureKernel, BrokenJointCompressionIsTheOverlapIntegral)
+{
+  const double ka = 2.0; // (k A / 2) = 1: E = I
+  const auto   integral = [](const double e0, const double e1) {
+    const int n = 200000;
+    double    sum = 0.0;
+    for (int k = 0; k < n; ++k)
+      {
+        const double e = e0 + (e1 - e0) * (k + 0.5) / n;
+        sum += e < 0.0 ? e * e : 0.0;
+      }
+    return sum / n;
+  };
+  const double cases[][2] = {{-1.0, -2.0}, {-1.0, 0.5}, {0.5, -1.0}, {2.0, 1.0}, {-1e-3, 1.0}, {0.0, -1.0}};
+  for (const auto &c : cases)
+    {
+      const auto r = joints::broken_joint_compression(c[0], c[1], ka);
+      EXPECT_NEAR(r.energy, integral(c[0], c[1]), 1e-8) << c[0] << ", " << c[1];
+      const double h = 1e-6;
+      for (unsigned int e = 0; e < 2; ++e)
+        {
+          double up[2] = {c[0], c[1]}, down[2] = {c[0], c[1]};
+          up[e] += h, down[e] -= h;
+          const double d = (joints::broken_joint_compression(up[0], up[1], ka).energy -
+                            joints::broken_joint_compression(down[0], down[1], ka).energy) /
+                           (2.0 * h);
+          EXPECT_NEAR(r.force[e], d, 1e-6) << c[0] << ", " << c[1] << " end " << e;
+        }
+    }
+}
+
+// Broken and closed at one end only, open at the other: the joint's forces are still
+// the gradient of the overlap energy along the edge.
+TEST(FractureKernel, PartlyClosedBrokenJointForcesAreTheGradientOfItsEnergy)
+{
+  OneJoint j;
+  break_in_compressed_sliding(j);
+  const auto  &J = j.group->joints;
+  auto        &s = j.model.state;
+  const double L = std::hypot(j.x0[J.node_a1[0]] - j.x0[J.node_a0[0]], j.y0[J.node_a1[0]] - j.y0[J.node_a0[0]]);
+  s.x[J.node_b0[0]] += -3e-6 * j.nx + 0.2 * L * j.tx, s.y[J.node_b0[0]] += -3e-6 * j.ny + 0.2 * L * j.ty;
+  s.x[J.node_b1[0]] += 5e-6 * j.nx + 0.2 * L * j.tx, s.y[J.node_b1[0]] += 5e-6 * j.ny + 0.2 * L * j.ty;
+  s.x[J.node_a1[0]] += 1e-6 * j.nx, s.y[J.node_a1[0]] += 1e-6 * j.ny;
+  expect_forces_are_the_energy_gradient(j, 1e-10);
+  EXPECT_LT(j.group->points[0].end_opening * j.group->points[1].end_opening, 0.0); // part-closed
+}
+
+// The mechanism of the second 600 kg blow-up (doc/verification_stability.md 3): a joint
+// broken at one point, intact at the other, is a hinge about the intact Gauss point; its
+// fragment turned about it through its neighbour (the end beyond the hinge sank into it,
+// unseen by either Gauss point) until the faces were antiparallel. Faces turned apart by
+// more than 0.05 rad break the joint, and the broken joint's compression acts on the
+// overlap along the edge: the sunk end is pushed out.
+TEST(FractureKernel, HingedJointBreaksAndItsSunkEndIsPushedOut)
+{
+  OneJoint           j;
+  const auto        &J  = j.group->joints;
+  const double       t0 = 1.0 - joints::gauss_weight_first_end[0]; // point 0, from the first end
+  const double       ax = j.x0[J.node_a0[0]], ay = j.y0[J.node_a0[0]];
+  const double       L  = std::hypot(j.x0[J.node_a1[0]] - ax, j.y0[J.node_a1[0]] - ay);
+  const double       px = ax + t0 * L * j.tx, py = ay + t0 * L * j.ty; // the hinge
+  const auto turn_b = [&](const double angle, const bool energy) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    for (const unsigned int i : j.side_b)
+      {
+        const double dx = j.x0[i] - px, dy = j.y0[i] - py;
+        j.model.state.x[i] = px + c * dx - s * dy;
+        j.model.state.y[i] = py + s * dx + c * dy;
+      }
+    return (energy ? j.group->pass_with_energy : j.group->pass)(0, J.n_joints, *j.group, j.model.state,
+                                                                 j.model.slots, 1e-7);
+  };
+  // the sense in which the second end opens and the first sinks into A
+  turn_b(1e-4, false);
+  const double sense = j.group->points[1].opening > 0.0 ? 1.0 : -1.0;
+  for (int k = 1; k <= 100; ++k) // to 0.04 rad: the open point breaks, the hinge holds
+    turn_b(sense * 0.04 * k / 100, false);
+  EXPECT_TRUE(joints::is_broken(j.group->points[1].law));
+  EXPECT_FALSE(joints::is_broken(j.group->points[0].law));
+  const double angle = sense * 0.06; // past the limit
+  const auto   r     = turn_b(angle, true);
+  ASSERT_EQ(J.n_joints, 1u); // closed at the first end: it stays
+  EXPECT_TRUE(joints::is_broken(j.group->points[0].law));
+  // the ends in face A's frame: e0 = -t0 L sin(0.06), e1 = (1 - t0) L sin(0.06)
+  const double e0 = -t0 * L * std::sin(0.06), e1 = (1.0 - t0) * L * std::sin(0.06);
+  EXPECT_NEAR(j.group->points[0].end_opening, e0, 1e-9 * L);
+  EXPECT_NEAR(j.group->points[1].end_opening, e1, 1e-9 * L);
+  const double ka = j.group->law.normal_penalty / j.h * j.area;
+  EXPECT_NEAR(r.recoverable, joints::broken_joint_compression(e0, e1, ka).energy,
+              1e-9 * joints::broken_joint_compression(e0, e1, ka).energy);
+  EXPECT_GT(r.recoverable, 0.0);
+  // B's first end is pushed out of A, along A's normal
+  const double fbx = j.model.slots.fx[J.slot_b0[0]], fby = j.model.slots.fy[J.slot_b0[0]];
+  const double ex = j.x0[J.node_a1[0]] - ax, ey = j.y0[J.node_a1[0]] - ay;
+  EXPECT_GT(fbx * ey - fby * ex, 0.0); // along n = (t_y, -t_x) of face A
 }

@@ -61,6 +61,20 @@ namespace rc_fdem::joints
             x[b1] - x[a1], y[b1] - y[a1]};
   }
 
+  /**
+   * The same separations in face A's frame (t along a1 - a0): for joints whose faces
+   * may have turned far apart, where the mid-line vanishes (concrete_joint_pass.h).
+   */
+  inline JointGeometry
+  face_a_geometry(const double *x, const double *y, const unsigned int a0, const unsigned int a1,
+                  const unsigned int b0, const unsigned int b1)
+  {
+    const double ax         = x[a1] - x[a0], ay = y[a1] - y[a0];
+    const double inv_length = 1.0 / std::sqrt(ax * ax + ay * ay);
+    return {ax * inv_length, ay * inv_length, x[b0] - x[a0], y[b0] - y[a0],
+            x[b1] - x[a1], y[b1] - y[a1]};
+  }
+
   /** The two Gauss points on the edge, as the weight of the first end node. */
   inline constexpr double gauss_weight_first_end[2] = {0.78867513459481288225,
                                                        0.21132486540518711775};
