@@ -25,4 +25,8 @@ add_test(NAME doc_parameters_up_to_date
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_parameter_doc.cmake)
 set_tests_properties(doc_parameters_up_to_date PROPERTIES LABELS "doc;cli")
+# makes the damaged checkpoints of the app.restart.corrupt.* tests
+add_executable(checkpoint_tamper tools/checkpoint_tamper.cc)
+deal_ii_setup_target(checkpoint_tamper)
+
 include(app_tests.cmake)

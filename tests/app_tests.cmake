@@ -265,3 +265,20 @@ set_tests_properties(app.determinism.rebar PROPERTIES PROCESSORS 2 LABELS "deter
 rc_app_test(determinism.history_interval determinism check_output_invariance.cmake
             -DSCENE_DIR=${RC_APP_SCENES}/fracture_determinism "-DHISTORY_INTERVALS=2e-5|1e-9")
 set_tests_properties(app.determinism.history_interval PROPERTIES LABELS "determinism;stability")
+
+# ------------------------------------------------------------------ restart
+# Checkpoint and restart (tests/scripts/check_restart.cmake, doc/checkpoint_restart.md):
+# a run stopped at a checkpoint (the test hook, SIGTERM, SIGKILL) and restarted must give
+# the uninterrupted run's outputs byte for byte; damaged checkpoints are refused (exit 1).
+rc_app_test(restart.stop restart check_restart.cmake -DSCENE_DIR=${RC_APP_SCENES}/restart
+            -DMODE=stop "-DTHREADS=1|2" -DSTOP_AFTER=500)
+rc_app_test(restart.sigterm restart check_restart.cmake -DSCENE_DIR=${RC_APP_SCENES}/restart
+            -DMODE=sigterm)
+rc_app_test(restart.sigkill restart check_restart.cmake -DSCENE_DIR=${RC_APP_SCENES}/restart
+            -DMODE=sigkill)
+set_tests_properties(app.restart.stop app.restart.sigterm PROPERTIES PROCESSORS 2)
+foreach(case truncated not_hdf5 not_ours format_version other_scene other_mesh)
+  rc_app_test(restart.corrupt.${case} restart check_restart.cmake
+              -DSCENE_DIR=${RC_APP_SCENES}/restart -DMODE=corrupt -DCASE=${case}
+              -DTAMPER=$<TARGET_FILE:checkpoint_tamper>)
+endforeach()

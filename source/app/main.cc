@@ -3,6 +3,7 @@
 #include <rc_fdem/app/simulation.h>
 #include <rc_fdem/app/version.h>
 #include <rc_fdem/base/input_error.h>
+#include <rc_fdem/checkpoint/stop_request.h>
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/multithread_info.h>
@@ -18,13 +19,17 @@ namespace
 {
   const char *usage =
     "usage: rc_fdem [--threads N] [--progress S] SCENE.prm   run a scene\n"
+    "       rc_fdem [--threads N] [--progress S] --restart CHECKPOINT SCENE.prm\n"
+    "                                         continue a run from its checkpoint.h5\n"
     "       rc_fdem --validate SCENE.prm      check a scene, run nothing, write nothing\n"
     "       rc_fdem --print-parameters        every scene entry with its documentation\n"
     "       rc_fdem --version                 the version and git commit of this build\n"
     "       rc_fdem --help                    this text\n"
     "options: --threads N    threads to use (default: all cores)\n"
     "         --progress S   seconds of wall time between progress lines (default 5; 0: every 16 steps)\n"
-    "exit status: 0 done, 1 input error, 2 usage error, 3 the run failed\n";
+    "SIGINT/SIGTERM stop a run gracefully: it writes a checkpoint, its summary and log\n"
+    "exit status: 0 done, 1 input error, 2 usage error, 3 the run failed,\n"
+    "             4 interrupted (SIGINT/SIGTERM; continue with --restart)\n";
 
   // deal.II's message on one line, without its stack trace and source location.
 }
@@ -37,6 +42,8 @@ main(int argc, char **argv)
   bool         validate_only = false;
   unsigned int n_threads     = std::max(1u, std::thread::hardware_concurrency());
   double       progress_interval = 5.0; // s of wall time
+  std::string  restart_file;
+  unsigned long stop_after_steps = 0; // hidden test hook: a graceful stop as by SIGTERM
   for (int i = 1; i < argc; ++i)
     {
       const std::string arg = argv[i];
@@ -69,6 +76,28 @@ main(int argc, char **argv)
               return 2;
             }
           progress_interval = s;
+        }
+      else if (arg == "--restart")
+        {
+          if (i + 1 >= argc || argv[i + 1][0] == '\0')
+            {
+              std::cerr << "rc_fdem: error in command line, entry '--restart': needs a checkpoint file\n";
+              return 2;
+            }
+          restart_file = argv[++i];
+        }
+      else if (arg == "--stop-after-steps")
+        {
+          const std::string value = i + 1 < argc ? argv[++i] : "";
+          char             *end   = nullptr;
+          const long long   n     = std::strtoll(value.c_str(), &end, 10);
+          if (value.empty() || *end != '\0' || n < 1)
+            {
+              std::cerr << "rc_fdem: error in command line, entry '--stop-after-steps': '" << value
+                        << "' is not a positive step count\n";
+              return 2;
+            }
+          stop_after_steps = n;
         }
       else if (arg == "--threads")
         {
@@ -115,6 +144,9 @@ main(int argc, char **argv)
       const app::Scene scene = app::read_scene(scene_file);
       app::Simulation  simulation(scene, n_threads);
       simulation.set_progress_interval(progress_interval);
+      simulation.set_stop_after_steps(stop_after_steps);
+      if (!restart_file.empty())
+        simulation.restart_from(restart_file);
       if (validate_only)
         {
           const auto &m = simulation.model();
@@ -124,7 +156,14 @@ main(int argc, char **argv)
                     << simulation.time_step() / m.critical.dt_critical << '\n';
           return 0;
         }
-      simulation.run();
+      checkpoint::install_stop_handlers();
+      const app::RunSummary summary = simulation.run();
+      if (summary.interrupted)
+        {
+          std::cerr << "rc_fdem: interrupted at t = " << summary.end_time
+                    << " s; the checkpoint is " << summary.checkpoint_file << '\n';
+          return 4;
+        }
     }
   catch (const InputError &e)
     {

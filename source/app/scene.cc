@@ -94,6 +94,9 @@ namespace rc_fdem::app
                         "Time between VTU snapshots [s]; 0: first and last state only.");
       prm.declare_entry("History interval", "0", Patterns::Double(0.0),
                         "Time between history rows and energy checks [s]; 0: every 100 steps.");
+      prm.declare_entry("Checkpoint interval", "0", Patterns::Double(0.0),
+                        "Time between checkpoints (checkpoint.h5 in the output folder) [s]; 0: "
+                        "only at the end of the run and on SIGINT/SIGTERM.");
       prm.leave_subsection();
     }
 
@@ -441,6 +444,8 @@ namespace rc_fdem::app
     declare_reinforcement_sections(prm, rebar_names);
     parse_file(prm, file, false);
     const auto entries = checked_entries(prm, file);
+    for (const auto &e : entries)
+      scene.entries.emplace_back(e.name, e.value);
     prm.enter_subsection("Model");
     scene.implausible_values_allowed =
       check_plausibility(entries, prm.get_bool("Allow implausible values"), file);
@@ -483,6 +488,7 @@ namespace rc_fdem::app
     scene.output.directory        = prm.get("Directory");
     scene.output.vtu_interval     = prm.get_double("VTU interval");
     scene.output.history_interval = prm.get_double("History interval");
+    scene.output.checkpoint_interval = prm.get_double("Checkpoint interval");
     if (scene.output.directory.empty())
       scene.output.directory = "output/" + scene.name;
     prm.leave_subsection();

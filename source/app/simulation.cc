@@ -2,6 +2,7 @@
 #include <rc_fdem/app/simulation.h>
 #include <rc_fdem/app/version.h>
 #include <rc_fdem/base/input_error.h>
+#include <rc_fdem/checkpoint/stop_request.h>
 #include <rc_fdem/output/bar_vtu_writer.h>
 #include <rc_fdem/output/history_writer.h>
 #include <rc_fdem/output/joint_vtu_writer.h>
@@ -118,7 +119,8 @@ namespace rc_fdem::app
                   const bool with_fracture, const std::string &reason = "")
     {
       std::ofstream out(file);
-      out << "{\n  \"status\": \"" << (reason.empty() ? "finished" : "failed") << "\",\n";
+      out << "{\n  \"status\": \""
+          << (s.interrupted ? "interrupted" : reason.empty() ? "finished" : "failed") << "\",\n";
       if (!reason.empty())
         out << "  \"reason\": \"" << json_escaped(reason) << "\",\n";
       const double  rate = s.wall_time > 0.0 ? s.n_triangles * double(s.n_steps) / s.wall_time : 0.0;
@@ -179,11 +181,32 @@ namespace rc_fdem::app
       }
   }
 
+  void
+  Simulation::restart_from(const std::string &checkpoint_file)
+  {
+    namespace fs = std::filesystem;
+    restart = std::make_unique<Checkpoint>(checkpoint_file, scene, the_model);
+    const std::string source = restart->folder();
+    for (const auto &name : restart->earlier_outputs())
+      if (!fs::is_regular_file(source + "/" + name))
+        throw InputError(checkpoint_file, "",
+                         "the output '" + name + "' written before the checkpoint is not beside it in '" +
+                           source + "' (a restart carries the earlier outputs on)");
+    if (restart->steps() >= static_cast<unsigned long>(std::ceil(scene.time.end_time / dt - 1e-9)))
+      throw InputError(checkpoint_file, "",
+                       "the checkpoint is at t = " + seconds(restart->time()) +
+                         ", not before 'Time/End time' = " + seconds(scene.time.end_time) + " of " + scene.file);
+    std::error_code error;
+    restart_in_staging = fs::equivalent(source, folder.path(), error);
+  }
+
   RunSummary
   Simulation::run()
   {
     Model &m = the_model;
-    folder.create(); // the lock; an InputError here leaves everything as it was
+    // the lock; an InputError here leaves everything as it was
+    if (folder.create(restart_in_staging))
+      restart->set_folder(folder.failed_path()); // the killed run's folder became .failed
     output::RunLog log(std::cout);
     log.attach_file(folder.path() + "/log.txt");
 
@@ -205,6 +228,10 @@ namespace rc_fdem::app
       {
         std::filesystem::copy_file(scene.file, folder.path() + "/scene.prm",
                                    std::filesystem::copy_options::overwrite_existing);
+        if (restart) // the outputs up to the checkpoint go on in this run's folder
+          for (const auto &name : restart->earlier_outputs())
+            std::filesystem::copy_file(restart->folder() + "/" + name, folder.path() + "/" + name,
+                                       std::filesystem::copy_options::overwrite_existing);
 
         std::vector<ForcePass *> passes;
         for (auto &p : m.force_passes)
@@ -214,6 +241,14 @@ namespace rc_fdem::app
                                m.gravity_x, m.gravity_y, &m.fracture_groups, passes, &m.loads},
                               dt, n_threads);
         summary.n_threads = solver.n_threads();
+        LoopState loop;
+        if (restart)
+          {
+            restart->load(m, solver, loop);
+            summary.max_relative_residual   = loop.max_relative_residual;
+            summary.final_relative_residual = loop.final_relative_residual;
+            ledger                          = loop.ledger;
+          }
 
         const unsigned long n_steps =
           static_cast<unsigned long>(std::ceil(scene.time.end_time / dt - 1e-9));
@@ -241,6 +276,10 @@ namespace rc_fdem::app
                << ")\n  " << n_steps << " steps to t = " << seconds(n_steps * dt)
                << "; output in " << folder.final_path() << " (now " << folder.path() << ")";
           log.print(head.str());
+          if (restart)
+            log.print("  restarted from " + restart->file() + " (written by " + restart->written_by() +
+                      ") at t = " + seconds(restart->time()) + ", step " +
+                      std::to_string(restart->steps()));
         }
 
         std::vector<unsigned int> material_of_body;
@@ -260,8 +299,11 @@ namespace rc_fdem::app
             p->history_values(pass_values);
           return pass_values;
         };
-        output::HistoryWriter history(folder.path() + "/history.csv", probe_names, with_fracture,
-                                      pass_columns);
+        std::optional<output::HistoryWriter> history;
+        if (restart)
+          history.emplace(folder.path() + "/history.csv", loop.history_bytes, with_fracture);
+        else
+          history.emplace(folder.path() + "/history.csv", probe_names, with_fracture, pass_columns);
         std::optional<output::JointVtuWriter> joint_vtu;
         if (with_fracture)
           joint_vtu.emplace(folder.path());
@@ -282,9 +324,33 @@ namespace rc_fdem::app
             bar_vtu->write(t, *m.rebar, m.state);
         };
 
-        write_vtu(0.0);
+        if (restart)
+          {
+            vtu.restore_records(loop.triangle_vtu);
+            if (joint_vtu)
+              joint_vtu->restore_records(loop.joint_vtu);
+            if (bar_vtu)
+              bar_vtu->restore_records(loop.bar_vtu);
+          }
+        else
+          write_vtu(0.0);
+        auto save_checkpoint = [&](const double speed_bound) {
+          const auto began = std::chrono::steady_clock::now();
+          LoopState  now{history->bytes_written(), vtu.records(),
+                        joint_vtu ? joint_vtu->records() : LoopState::Records{},
+                        bar_vtu ? bar_vtu->records() : LoopState::Records{},
+                        summary.max_relative_residual, summary.final_relative_residual, speed_bound,
+                        ledger};
+          const auto bytes = write_checkpoint(folder.path(), scene, m, solver, now);
+          char       line[256];
+          std::snprintf(line, sizeof line, "  checkpoint at t = %.4g s, step %lu: %.3g MB in %.3g s",
+                        solver.time(), solver.n_steps(), bytes / 1e6,
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count());
+          log.print(line);
+        };
         // No node of a sound run moves faster than the impact and the waves it sends.
-        double speed_bound = 0.0;
+        double speed_bound = loop.speed_bound;
+        if (!restart)
         {
           double fastest_wave = 0.0;
           for (const auto &mat : scene.materials)
@@ -292,11 +358,16 @@ namespace rc_fdem::app
           const double initial_speed = find_state_extremes(m.triangles, m.state).largest_speed;
           speed_bound = 10.0 * (initial_speed + fastest_wave);
         }
+        const unsigned long checkpoint_every =
+          scene.output.checkpoint_interval > 0.0 ?
+            std::max(1UL, static_cast<unsigned long>(std::llround(scene.output.checkpoint_interval / dt))) :
+            0UL;
         std::vector<double>   probe_values(m.probes.size());
         output::ProgressMeter progress(n_steps, dt, progress_interval);
-        for (unsigned long s = 0; s < n_steps; ++s)
+        for (unsigned long s = solver.n_steps(); s < n_steps; ++s)
           {
-            if (s % history_every == 0 || s + 1 == n_steps)
+            const bool history_step = s % history_every == 0 || s + 1 == n_steps;
+            if (history_step)
               {
                 for (unsigned int p = 0; p < m.probes.size(); ++p)
                   if (m.probes[p].quantity == output::Probe::Quantity::displacement)
@@ -305,7 +376,7 @@ namespace rc_fdem::app
                 for (unsigned int p = 0; p < m.probes.size(); ++p)
                   if (m.probes[p].quantity != output::Probe::Quantity::displacement)
                     probe_values[p] = m.probes[p].value(m.mesh, m.state, m.constraints);
-                history.write(s, ledger, probe_values,
+                history->write(s, ledger, probe_values,
                               with_fracture ? joint_counts() : output::JointCounts{},
                               collect_pass_values());
                 summary.max_relative_residual =
@@ -353,10 +424,47 @@ namespace rc_fdem::app
               write_vtu(solver.time());
             if (progress.due(s + 1) && s + 1 != n_steps)
               log.print(progress.line(s + 1, solver.time()));
+            if (s + 1 == n_steps)
+              break;
+            if (checkpoint_every > 0 && (s + 1) % checkpoint_every == 0)
+              save_checkpoint(speed_bound);
+            // a graceful stop, looked at on history steps only
+            if (history_step && stop_after_steps > 0 && s + 1 >= stop_after_steps)
+              checkpoint::request_stop();
+            if (history_step && checkpoint::stop_requested())
+              {
+                summary.interrupted = true;
+                break;
+              }
+          }
+        if (summary.interrupted)
+          {
+            if (checkpoint_every == 0 || (solver.n_steps() % checkpoint_every) != 0)
+              save_checkpoint(speed_bound);
+            summary.wall_time =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (with_fracture)
+              {
+                const auto c = joint_counts();
+                summary.n_damaged_joints = c.damaged, summary.n_broken_joints = c.broken;
+                summary.fracture_dissipation = ledger.fracture;
+                write_breaks(folder.path() + "/breaks.csv", m);
+              }
+            write_summary(folder.path() + "/summary.json", scene, summary, with_fracture);
+            // like a failed run, into '<dir>.failed': '<dir>' keeps the last finished result
+            summary.output_folder   = folder.abandon();
+            summary.checkpoint_file = summary.output_folder + "/" + checkpoint_file_name;
+            const int signal_number = checkpoint::stop_signal();
+            log.print("  interrupted" +
+                      (signal_number > 0 ? " by signal " + std::to_string(signal_number) : std::string()) +
+                      " at t = " + seconds(solver.time()) + ", step " + std::to_string(solver.n_steps()) +
+                      "; continue with: rc_fdem --restart " + summary.checkpoint_file + " " + scene.file);
+            return summary;
           }
         const double wall_in_steps =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         write_vtu(solver.time());
+        save_checkpoint(speed_bound);
 
         summary.n_steps   = solver.n_steps();
         summary.end_time  = solver.time();
@@ -386,6 +494,8 @@ namespace rc_fdem::app
         tail << "\n  output in " << folder.final_path();
         log.print(tail.str());
         folder.commit();
+        summary.output_folder   = folder.final_path();
+        summary.checkpoint_file = folder.final_path() + "/" + checkpoint_file_name;
         return summary;
       }
     catch (const std::exception &e)

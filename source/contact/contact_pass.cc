@@ -394,4 +394,65 @@ namespace rc_fdem::contact
     fields.emplace_back("contact_normal_force", std::move(force));
     fields.emplace_back("contact_penetration", std::move(penetration));
   }
+  void
+  ContactPass::save(checkpoint::CheckpointWriter &file, const std::string &prefix) const
+  {
+    checkpoint::Scope out(file, prefix);
+    out.write("candidates", candidates);
+    out.write("candidate_of_triangle", candidate_of_triangle);
+    out.write("bonded_neighbour", bonded_neighbour);
+    out.write("broken_seen", broken_seen);
+    out.write("trigger_x", trigger.recorded_x());
+    out.write("trigger_y", trigger.recorded_y());
+    out.write("trigger_has_record", static_cast<unsigned char>(trigger.has_record()));
+    out.write("need_detection", static_cast<unsigned char>(need_detection));
+    out.write("counters", std::vector<unsigned long>{detections, pair_evaluations, touching_evaluations, steps});
+    out.write("pair_key", pair_key);
+    out.write("pair_friction", pair_friction);
+    out.write("pair_dissipation", pair_dissipation);
+    out.write("pair_spring_energy", pair_spring_energy);
+    out.write("pair_touching", pair_touching);
+    out.write("body_pair_force_x", body_pair_force_x);
+    out.write("body_pair_force_y", body_pair_force_y);
+    out.write("body_pair_impulse_x", body_pair_impulse_x);
+    out.write("body_pair_impulse_y", body_pair_impulse_y);
+    out.write("energies", std::vector<double>{penalty_energy, friction_spring_energy, friction_dissipation,
+                                              largest_penetration});
+    out.write("active_pairs", active_pairs);
+  }
+
+  void
+  ContactPass::load(const checkpoint::CheckpointReader &file, const std::string &prefix)
+  {
+    const checkpoint::Scope in(file, prefix);
+    in.read("candidates", candidates);
+    in.read_sized("candidate_of_triangle", candidate_of_triangle, n_triangles);
+    in.read_sized("bonded_neighbour", bonded_neighbour, 3 * n_triangles);
+    in.read_sized("broken_seen", broken_seen, fracture_groups ? fracture_groups->size() : broken_seen.size());
+    std::vector<double> x, y;
+    in.read("trigger_x", x);
+    in.read_sized("trigger_y", y, x.size());
+    trigger.restore(std::move(x), std::move(y), in.read_value<unsigned char>("trigger_has_record"));
+    need_detection = in.read_value<unsigned char>("need_detection");
+    std::vector<unsigned long> counters;
+    in.read_sized("counters", counters, 4);
+    detections = counters[0], pair_evaluations = counters[1], touching_evaluations = counters[2],
+    steps = counters[3];
+    in.read("pair_key", pair_key);
+    const std::size_t n_pairs = pair_key.size();
+    in.read_sized("pair_friction", pair_friction, n_pairs);
+    in.read_sized("pair_dissipation", pair_dissipation, n_pairs);
+    in.read_sized("pair_spring_energy", pair_spring_energy, n_pairs);
+    in.read_sized("pair_touching", pair_touching, n_pairs);
+    pair_result.resize(n_pairs); // written before it is read, every step
+    in.read_sized("body_pair_force_x", body_pair_force_x, body_pairs.size());
+    in.read_sized("body_pair_force_y", body_pair_force_y, body_pairs.size());
+    in.read_sized("body_pair_impulse_x", body_pair_impulse_x, body_pairs.size());
+    in.read_sized("body_pair_impulse_y", body_pair_impulse_y, body_pairs.size());
+    std::vector<double> energies;
+    in.read_sized("energies", energies, 4);
+    penalty_energy = energies[0], friction_spring_energy = energies[1], friction_dissipation = energies[2],
+    largest_penetration = energies[3];
+    active_pairs = in.read_value<unsigned int>("active_pairs");
+  }
 } // namespace rc_fdem::contact

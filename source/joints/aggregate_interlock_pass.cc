@@ -190,4 +190,44 @@ namespace rc_fdem::joints
       }
     fields.emplace_back("interlock_shear", std::move(shear));
   }
+  void
+  AggregateInterlockPass::save(checkpoint::CheckpointWriter &file, const std::string &prefix) const
+  {
+    checkpoint::Scope out(file, prefix);
+    out.write("taken_up", taken_up);
+    out.write("node_a0", node_a0);
+    out.write("node_a1", node_a1);
+    out.write("node_b0", node_b0);
+    out.write("node_b1", node_b1);
+    out.write("group", group);
+    out.write("half_area", half_area);
+    out.write("stiffness", stiffness);
+    out.write("points", points);
+    out.write("separated", separated);
+    out.write("energies", std::vector<double>{work, stored});
+    out.write("counts", std::vector<unsigned long>{n_taken_up, n_let_go});
+  }
+
+  void
+  AggregateInterlockPass::load(const checkpoint::CheckpointReader &file, const std::string &prefix)
+  {
+    const checkpoint::Scope in(file, prefix);
+    in.read_sized("taken_up", taken_up, fracture_groups ? fracture_groups->size() : taken_up.size());
+    in.read("node_a0", node_a0);
+    const std::size_t n = node_a0.size();
+    in.read_sized("node_a1", node_a1, n);
+    in.read_sized("node_b0", node_b0, n);
+    in.read_sized("node_b1", node_b1, n);
+    in.read_sized("group", group, n);
+    in.read_sized("half_area", half_area, n);
+    in.read_sized("stiffness", stiffness, n);
+    in.read_sized("points", points, 2 * n);
+    in.read_sized("separated", separated, n);
+    std::vector<double> e;
+    in.read_sized("energies", e, 2);
+    work = e[0], stored = e[1];
+    std::vector<unsigned long> c;
+    in.read_sized("counts", c, 2);
+    n_taken_up = c[0], n_let_go = c[1];
+  }
 } // namespace rc_fdem::joints

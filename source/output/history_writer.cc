@@ -1,6 +1,7 @@
 #include <rc_fdem/output/history_writer.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 namespace rc_fdem::output
@@ -21,6 +22,26 @@ namespace rc_fdem::output
     for (const auto &name : probe_names)
       out << ',' << name;
     out << '\n';
+  }
+
+  HistoryWriter::HistoryWriter(const std::string &file, const unsigned long keep_bytes,
+                               const bool with_fracture)
+    : with_fracture(with_fracture)
+  {
+    std::error_code error;
+    if (std::filesystem::file_size(file, error) < keep_bytes || error)
+      throw std::runtime_error("'" + file + "' is shorter than the checkpoint says");
+    std::filesystem::resize_file(file, keep_bytes);
+    out.open(file, std::ios::app);
+    if (!out)
+      throw std::runtime_error("cannot write '" + file + "'");
+  }
+
+  unsigned long
+  HistoryWriter::bytes_written()
+  {
+    out.flush();
+    return static_cast<unsigned long>(out.tellp());
   }
 
   void

@@ -287,9 +287,10 @@ namespace rc_fdem::output
       }
   }
 
-  void
-  OutputDirectory::create()
+  bool
+  OutputDirectory::create(const bool keep_stale_as_failed)
   {
+    bool kept = false;
     std::error_code ec;
     const fs::path  parent = fs::path(final_directory).parent_path();
     if (!parent.empty())
@@ -298,7 +299,15 @@ namespace rc_fdem::output
     check_paths(); // again: something may have appeared since the scene was read
     try
       {
-        remove_our_folder(staging); // left by a killed run
+        if (keep_stale_as_failed && fs::is_directory(staging))
+          {
+            remove_our_folder(failed);
+            seal_staging();
+            fs::rename(staging, failed);
+            kept = true;
+          }
+        else
+          remove_our_folder(staging); // left by a killed run
         if (!fs::create_directory(staging))
           throw std::runtime_error("it exists");
         std::ofstream marker(fs::path(staging) / marker_name);
@@ -311,6 +320,7 @@ namespace rc_fdem::output
         throw InputError(scene_file, entry,
                          "cannot create the output folder '" + staging + "': " + e.what());
       }
+    return kept;
   }
 
   void

@@ -274,4 +274,58 @@ namespace rc_fdem::rebar
       return J.steel[j].strain;
     return 0.5 * (elements.steel[J.element_a[j]].strain + elements.steel[J.element_b[j]].strain);
   }
+  void
+  RebarPass::save(checkpoint::CheckpointWriter &file, const std::string &prefix) const
+  {
+    checkpoint::Scope out(file, prefix);
+    const auto       &E = elements;
+    const auto       &J = bar_joints;
+    out.write("element_steel", E.steel);
+    out.write("element_stress", E.stress);
+    out.write("direction_x", direction_x);
+    out.write("direction_y", direction_y);
+    out.write("joint_status", J.status);
+    out.write("joint_steel", J.steel);
+    out.write("joint_bond", J.bond);
+    out.write("joint_gap_x", J.gap_x);
+    out.write("joint_gap_y", J.gap_y);
+    out.write("joint_resist_x", J.resist_x);
+    out.write("joint_resist_y", J.resist_y);
+    out.write("joint_work", J.work);
+    out.write("joint_work_at_opening", J.work_at_opening);
+    out.write("joint_slip", J.slip);
+    out.write("joint_dowel_force", J.dowel_force);
+    out.write("energies", std::vector<double>{stored, dissipated, plastic_work, joint_dissipated,
+                                              largest_crack_strain});
+    out.write("counts", std::vector<unsigned int>{n_yielded, n_ruptured, n_open, n_broken, n_joints_yielded});
+  }
+
+  void
+  RebarPass::load(const checkpoint::CheckpointReader &file, const std::string &prefix)
+  {
+    const checkpoint::Scope in(file, prefix);
+    auto                   &E = elements;
+    auto                   &J = bar_joints;
+    in.read_sized("element_steel", E.steel, E.n);
+    in.read_sized("element_stress", E.stress, E.n);
+    in.read_sized("direction_x", direction_x, E.n);
+    in.read_sized("direction_y", direction_y, E.n);
+    in.read_sized("joint_status", J.status, J.n);
+    in.read_sized("joint_steel", J.steel, J.n);
+    in.read_sized("joint_bond", J.bond, J.n);
+    in.read_sized("joint_gap_x", J.gap_x, J.n);
+    in.read_sized("joint_gap_y", J.gap_y, J.n);
+    in.read_sized("joint_resist_x", J.resist_x, J.n);
+    in.read_sized("joint_resist_y", J.resist_y, J.n);
+    in.read_sized("joint_work", J.work, J.n);
+    in.read_sized("joint_work_at_opening", J.work_at_opening, J.n);
+    in.read_sized("joint_slip", J.slip, J.n);
+    in.read_sized("joint_dowel_force", J.dowel_force, J.n);
+    std::vector<double> e;
+    in.read_sized("energies", e, 5);
+    stored = e[0], dissipated = e[1], plastic_work = e[2], joint_dissipated = e[3], largest_crack_strain = e[4];
+    std::vector<unsigned int> c;
+    in.read_sized("counts", c, 5);
+    n_yielded = c[0], n_ruptured = c[1], n_open = c[2], n_broken = c[3], n_joints_yielded = c[4];
+  }
 } // namespace rc_fdem::rebar

@@ -248,4 +248,29 @@ namespace rc_fdem
     energy_scale = ledger.scale;
     return ledger;
   }
+  void
+  ExplicitSolver::save(checkpoint::CheckpointWriter &file, const std::string &prefix) const
+  {
+    checkpoint::Scope out(file, prefix);
+    out.write("time", current_time);
+    out.write("steps", steps_done);
+    out.write("sums", std::vector<double>{viscous_dissipation, constraint_work, first_constraint_power,
+                                          last_constraint_power, initial_energy, energy_scale,
+                                          fracture_recoverable});
+  }
+
+  void
+  ExplicitSolver::load(const checkpoint::CheckpointReader &file, const std::string &prefix)
+  {
+    const checkpoint::Scope in(file, prefix);
+    in.get("time", current_time);
+    in.get("steps", steps_done);
+    std::vector<double> sums;
+    in.read_sized("sums", sums, 7);
+    viscous_dissipation = sums[0], constraint_work = sums[1], first_constraint_power = sums[2];
+    last_constraint_power = sums[3], initial_energy = sums[4], energy_scale = sums[5];
+    fracture_recoverable = sums[6];
+    for (unsigned int g = 0; g < n_fracture_blocks.size(); ++g)
+      n_fracture_blocks[g] = n_blocks((*parts.fracture_groups)[g].joints.n_joints, block_size);
+  }
 } // namespace rc_fdem

@@ -12,6 +12,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dealii
@@ -68,6 +69,7 @@ namespace rc_fdem::app
     std::string directory;                // default output/<scene name>
     double      vtu_interval     = 0.0;   // s; 0: first and last state only
     double      history_interval = 0.0;   // s; 0: every 100 steps
+    double      checkpoint_interval = 0.0; // s; 0: a checkpoint at the end (and on a stop) only
   };
 
   /**
@@ -100,6 +102,8 @@ namespace rc_fdem::app
     ReinforcementInput                     reinforcement; // bars and steels; empty: none
     TimeControl                            time;
     OutputControl                          output;
+    // every entry ('Section/Name', value) as parsed: the scene's hash in a checkpoint
+    std::vector<std::pair<std::string, std::string>> entries;
   };
 
   /** Reads and checks a scene; throws InputError. */

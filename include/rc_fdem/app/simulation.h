@@ -1,9 +1,11 @@
 #pragma once
 
 #include <rc_fdem/app/model.h>
+#include <rc_fdem/app/run_checkpoint.h>
 #include <rc_fdem/app/scene.h>
 #include <rc_fdem/output/output_directory.h>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -33,6 +35,9 @@ namespace rc_fdem::app
     // scenes with fracture only (written to summary.json only then)
     unsigned int  n_damaged_joints = 0, n_broken_joints = 0;
     double        fracture_dissipation = 0.0;
+    // a graceful stop (SIGINT, SIGTERM): the run wrote its checkpoint and stopped early
+    bool          interrupted = false;
+    std::string   output_folder, checkpoint_file; // where the run's files and checkpoint are
   };
 
   /**
@@ -67,6 +72,21 @@ namespace rc_fdem::app
     }
 
     /**
+     * Continue from a checkpoint instead of the scene's initial state (--restart).
+     * Checks the checkpoint against the scene and mesh and that the outputs written
+     * before it are still beside it; throws InputError, writing nothing.
+     */
+    void
+    restart_from(const std::string &checkpoint_file);
+
+    /** Test hook (--stop-after-steps): raise the stop flag on the first history step from step n. */
+    void
+    set_stop_after_steps(const unsigned long n)
+    {
+      stop_after_steps = n;
+    }
+
+    /**
      * Runs to the end time; throws RunError (with the folder holding the failed run's
      * files), leaving earlier output intact, or InputError if another run holds the
      * output folder's lock.
@@ -81,5 +101,8 @@ namespace rc_fdem::app
     Model                   the_model;
     double                  dt;
     double                  progress_interval = 5.0;
+    std::unique_ptr<Checkpoint> restart;              // none: start from the scene
+    bool                        restart_in_staging = false; // checkpoint of a killed run
+    unsigned long               stop_after_steps   = 0;     // 0: no test stop
   };
 } // namespace rc_fdem::app

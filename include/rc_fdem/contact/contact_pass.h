@@ -78,6 +78,10 @@ namespace rc_fdem::contact
     void
     history_values(std::vector<double> &values) const override;
     void
+    save(checkpoint::CheckpointWriter &file, const std::string &prefix) const override;
+    void
+    load(const checkpoint::CheckpointReader &file, const std::string &prefix) override;
+    void
     cell_fields(std::vector<std::pair<std::string, std::vector<double>>> &fields) const override;
     std::string
     report() const override;

@@ -282,6 +282,28 @@ namespace rc_fdem::contact
       return 0.5 * buffer;
     }
 
+    /** The recorded positions, for a checkpoint; restore() puts them back. */
+    const std::vector<double> &
+    recorded_x() const
+    {
+      return recorded_x_;
+    }
+    const std::vector<double> &
+    recorded_y() const
+    {
+      return recorded_y_;
+    }
+    bool
+    has_record() const
+    {
+      return has_record_;
+    }
+    void
+    restore(std::vector<double> x, std::vector<double> y, const bool has_record)
+    {
+      recorded_x_ = std::move(x), recorded_y_ = std::move(y), has_record_ = has_record;
+    }
+
   private:
     std::vector<double> recorded_x_, recorded_y_;
     bool                has_record_ = false;

@@ -43,6 +43,10 @@ namespace rc_fdem::joints
     history_names(std::vector<std::string> &names) const override;
     void
     history_values(std::vector<double> &values) const override;
+    void
+    save(checkpoint::CheckpointWriter &file, const std::string &prefix) const override;
+    void
+    load(const checkpoint::CheckpointReader &file, const std::string &prefix) override;
     std::string
     report() const override;
     void

@@ -27,6 +27,18 @@ namespace rc_fdem::output
     void
     write(double time, const rebar::RebarPass &bars, const NodalState &state);
 
+    const std::vector<std::pair<double, std::string>> &
+    records() const
+    {
+      return times_and_files;
+    }
+    /** Continues a series after a restart: the files of `records` are there already. */
+    void
+    restore_records(std::vector<std::pair<double, std::string>> records)
+    {
+      times_and_files = std::move(records);
+    }
+
   private:
     std::string                                 directory;
     std::vector<std::pair<double, std::string>> times_and_files;

@@ -28,6 +28,16 @@ namespace rc_fdem::output
     HistoryWriter(const std::string &file, const std::vector<std::string> &probe_names,
                   bool with_fracture = false, const std::vector<std::string> &pass_columns = {});
 
+    /**
+     * Continues `file` after a restart: keeps its first `keep_bytes` (the rows written
+     * up to the checkpoint) and appends after them.
+     */
+    HistoryWriter(const std::string &file, unsigned long keep_bytes, bool with_fracture);
+
+    /** Bytes written so far (flushed), for a checkpoint. */
+    unsigned long
+    bytes_written();
+
     void
     write(unsigned long step, const energy::EnergyLedger &ledger,
           const std::vector<double> &probe_values, const JointCounts &counts = {},

@@ -45,10 +45,19 @@ namespace rc_fdem::output
     /**
      * Takes the lock (an InputError if another run holds it), checks the paths again,
      * creates the parent folders and an empty staging folder holding the marker, and
-     * removes a staging folder that an earlier, killed run left behind.
+     * removes a staging folder that an earlier, killed run left behind, or, with
+     * `keep_stale_as_failed` (a restart from a checkpoint in that folder), makes it
+     * '<dir>.failed' instead (returns true if it did).
      */
-    void
-    create();
+    bool
+    create(bool keep_stale_as_failed = false);
+
+    /** '<dir>.failed', where failed and interrupted runs leave their files. */
+    const std::string &
+    failed_path() const
+    {
+      return failed;
+    }
 
     /** Where to write while the run lasts. */
     const std::string &

@@ -74,6 +74,12 @@ namespace rc_fdem::output
     {
       return times_and_files;
     }
+    /** Continues a series after a restart: the files of `records` are there already. */
+    void
+    restore_records(std::vector<std::pair<double, std::string>> records)
+    {
+      times_and_files = std::move(records);
+    }
 
   private:
     const mesh::DiscreteMesh                  &mesh;

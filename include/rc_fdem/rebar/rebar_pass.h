@@ -115,6 +115,10 @@ namespace rc_fdem::rebar
     history_names(std::vector<std::string> &names) const override;
     void
     history_values(std::vector<double> &values) const override;
+    void
+    save(checkpoint::CheckpointWriter &file, const std::string &prefix) const override;
+    void
+    load(const checkpoint::CheckpointReader &file, const std::string &prefix) override;
 
     /**
      * Bound per node (N/m) on the stiffness row sums the bars add, for dt_critical:

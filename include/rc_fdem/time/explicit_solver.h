@@ -1,6 +1,7 @@
 #pragma once
 
 #include <rc_fdem/bulk/triangle_kernel.h>
+#include <rc_fdem/checkpoint/stateful.h>
 #include <rc_fdem/energy/energy_ledger.h>
 #include <rc_fdem/joints/concrete_joint_group.h>
 #include <rc_fdem/joints/elastic_bond_law.h>
@@ -44,7 +45,7 @@ namespace rc_fdem
    * number of threads. The kernel variant (damping, gravity, joints, nodal loads) is chosen once
    * here; the time loop has no test of what the scene contains.
    */
-  class ExplicitSolver
+  class ExplicitSolver : public checkpoint::Stateful
   {
   public:
     ExplicitSolver(const SolverParts &parts, double time_step, unsigned int n_threads);
@@ -95,6 +96,16 @@ namespace rc_fdem
       return describe_failure_site(parts.triangles, parts.state, parts.reference_x,
                                    parts.reference_y, parts.fracture_groups);
     }
+
+    /**
+     * The solver's own state: time, step count and the ledger's sums. Not the nodal
+     * state, the fracture groups or the passes (saved by their owners); load() after
+     * loading the groups, whose live joint counts set the block counts.
+     */
+    void
+    save(checkpoint::CheckpointWriter &file, const std::string &prefix) const override;
+    void
+    load(const checkpoint::CheckpointReader &file, const std::string &prefix) override;
 
   private:
     using TriangleKernel = double (*)(unsigned int, unsigned int, const bulk::TriangleSet &,

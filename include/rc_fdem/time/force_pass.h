@@ -1,5 +1,6 @@
 #pragma once
 
+#include <rc_fdem/checkpoint/stateful.h>
 #include <rc_fdem/time/nodal_state.h>
 
 #include <string>
@@ -35,9 +36,10 @@ namespace rc_fdem
    * One effect that adds nodal forces once per step. Called once per step, never per
    * element: the virtual call costs nothing next to the work inside. Forces are
    * evaluated at the positions x(n) and half-step velocities v(n - 1/2) the step
-   * starts from.
+   * starts from. Its state (springs, histories, counters) is saved and loaded through
+   * checkpoint::Stateful.
    */
-  class ForcePass
+  class ForcePass : public checkpoint::Stateful
   {
   public:
     virtual ~ForcePass() = default;

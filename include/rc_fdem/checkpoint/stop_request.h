@@ -1,0 +1,24 @@
+#pragma once
+
+namespace rc_fdem::checkpoint
+{
+  /**
+   * A graceful stop: SIGINT and SIGTERM only set a flag (all a signal handler may
+   * safely do); the time loop looks at it on its history steps and then writes a
+   * checkpoint, the summary and the log before it exits.
+   */
+  void
+  install_stop_handlers();
+
+  /** Raised by a signal or by request_stop(). */
+  bool
+  stop_requested();
+
+  /** The same flag, raised by the program itself (the hidden --stop-after-steps hook). */
+  void
+  request_stop(int signal_number = 0);
+
+  /** The signal that asked for the stop; 0: asked by the program. */
+  int
+  stop_signal();
+} // namespace rc_fdem::checkpoint
