@@ -271,7 +271,7 @@ set_tests_properties(app.determinism.history_interval PROPERTIES LABELS "determi
 # a run stopped at a checkpoint (the test hook, SIGTERM, SIGKILL) and restarted must give
 # the uninterrupted run's outputs byte for byte; damaged checkpoints are refused (exit 1).
 rc_app_test(restart.stop restart check_restart.cmake -DSCENE_DIR=${RC_APP_SCENES}/restart
-            -DMODE=stop "-DTHREADS=1|2" -DSTOP_AFTER=500)
+            -DMODE=stop "-DTHREADS=1|2" -DSTOP_AFTER=1500)
 rc_app_test(restart.sigterm restart check_restart.cmake -DSCENE_DIR=${RC_APP_SCENES}/restart
             -DMODE=sigterm)
 rc_app_test(restart.sigkill restart check_restart.cmake -DSCENE_DIR=${RC_APP_SCENES}/restart

@@ -70,7 +70,9 @@ namespace rc_fdem::checkpoint
     : file(file)
   {
     silence_hdf5();
-    handle = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    Handle creation{H5Pcreate(H5P_FILE_CREATE), H5Pclose};
+    H5Pset_obj_track_times(creation.id, 0); // the root group's times
+    handle = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, creation.id, H5P_DEFAULT);
     if (handle < 0)
       throw CheckpointError("cannot create the checkpoint file '" + file + "'");
   }
@@ -87,10 +89,16 @@ namespace rc_fdem::checkpoint
   {
     const bool    record = kind == detail::Kind::record;
     const hsize_t count  = record ? n * element_size : n;
-    Handle        space{H5Screate_simple(1, &count, nullptr), H5Sclose};
-    Handle        links{H5Pcreate(H5P_LINK_CREATE), H5Pclose};
-    H5Pset_create_intermediate_group(links.id, 1);
-    Handle set{H5Dcreate2(handle, name.c_str(), memory_type(kind), space.id, links.id, H5P_DEFAULT,
+    // no modification times in the objects: the same state gives the same bytes
+    Handle groups{H5Pcreate(H5P_GROUP_CREATE), H5Pclose};
+    H5Pset_obj_track_times(groups.id, 0);
+    for (std::size_t slash = name.find('/'); slash != std::string::npos; slash = name.find('/', slash + 1))
+      if (const std::string part = name.substr(0, slash); H5Lexists(handle, part.c_str(), H5P_DEFAULT) <= 0)
+        Handle{H5Gcreate2(handle, part.c_str(), H5P_DEFAULT, groups.id, H5P_DEFAULT), H5Gclose};
+    Handle space{H5Screate_simple(1, &count, nullptr), H5Sclose};
+    Handle creation{H5Pcreate(H5P_DATASET_CREATE), H5Pclose};
+    H5Pset_obj_track_times(creation.id, 0);
+    Handle set{H5Dcreate2(handle, name.c_str(), memory_type(kind), space.id, H5P_DEFAULT, creation.id,
                           H5P_DEFAULT),
                H5Dclose};
     bool ok = set.id >= 0 && (count == 0 || H5Dwrite(set.id, memory_type(kind), H5S_ALL, H5S_ALL,

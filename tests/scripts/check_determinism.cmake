@@ -30,12 +30,16 @@ string(REPLACE "|" ";" thread_counts "${THREAD_COUNTS}")
 rc_fresh_dir("${WORK_DIR}")
 rc_copy_scene_folder("${SCENE_DIR}/scene.prm" "${WORK_DIR}/input" scene_copy)
 
-# The comparable content of an output file.
+# The comparable content of an output file (checkpoint.h5: only that it is there).
 function(rc_comparable file out)
   get_filename_component(name "${file}" NAME)
   if(name STREQUAL "summary.json")
     file(READ "${file}" text)
     string(REGEX REPLACE "\n *\"(threads|wall_time_s|triangle_steps_per_second)\": [^\n]*" "" text "${text}")
+  elseif(name STREQUAL "checkpoint.h5")
+    # the state, not a result: its records' padding bytes may differ; what it holds is
+    # checked by the restart tests (check_restart.cmake)
+    set(text "(checkpoint.h5: see app.restart.*)")
   elseif(name STREQUAL "log.txt")
     file(STRINGS "${file}" lines)
     list(FILTER lines EXCLUDE REGEX "thread\\(s\\)|progress: |triangle-steps/s")

@@ -13,6 +13,7 @@
 # MODE corrupt  (-DCASE=truncated|not_hdf5|not_ours|other_scene|format_version|other_mesh
 #               -DTAMPER=<checkpoint_tamper>): a damaged checkpoint must be refused with
 #               exit 1, one line naming the file and the problem, and nothing written.
+cmake_policy(SET CMP0057 NEW) # if(... IN_LIST ...)
 include(${CMAKE_CURRENT_LIST_DIR}/test_helpers.cmake)
 rc_require(RC_FDEM WORK_DIR SCENE_DIR MODE)
 
@@ -76,7 +77,7 @@ endfunction()
 # out.partial/log.txt matches WAIT_REGEX, sends SIGNAL; sets bg_status.
 function(rc_background run_dir wait_regex signal)
   string(REPLACE ";" " " args "${ARGN}")
-  set(script "\"${RC_FDEM}\" ${args} >stdout.txt 2>stderr.txt & pid=$!\n"
+  string(CONCAT script "\"${RC_FDEM}\" ${args} >stdout.txt 2>stderr.txt & pid=$!\n"
              "i=0; while [ $i -lt 3000 ] && ! grep -q -E '${wait_regex}' out.partial/log.txt 2>/dev/null; do\n"
              "  kill -0 $pid 2>/dev/null || break; sleep 0.01; i=$((i+1)); done\n"
              "kill -${signal} $pid 2>/dev/null; wait $pid; echo $? > status.txt\n")
