@@ -15,6 +15,7 @@ namespace rc_fdem::checkpoint
     on_stop_signal(const int signal_number)
     {
       requested.store(signal_number, std::memory_order_relaxed);
+      std::signal(signal_number, SIG_DFL); // a second Ctrl-C ends the program at once
     }
   } // namespace
 

@@ -5,7 +5,8 @@ namespace rc_fdem::checkpoint
   /**
    * A graceful stop: SIGINT and SIGTERM only set a flag (all a signal handler may
    * safely do); the time loop looks at it on its history steps and then writes a
-   * checkpoint, the summary and the log before it exits.
+   * checkpoint, the summary and the log before it exits. A second signal of the same
+   * kind ends the program at once (the default action), as without the handler.
    */
   void
   install_stop_handlers();
