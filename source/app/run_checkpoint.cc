@@ -98,7 +98,8 @@ namespace rc_fdem::app
 
   std::uintmax_t
   write_checkpoint(const std::string &folder, const Scene &scene, const Model &model,
-                   const ExplicitSolver &solver, const LoopState &loop)
+                   const ExplicitSolver &solver, const LoopState &loop,
+                   const std::vector<NamedState> &extra)
   {
     const std::string file      = folder + "/" + checkpoint_file_name;
     const std::string temporary = file + ".tmp";
@@ -120,6 +121,8 @@ namespace rc_fdem::app
       out.write("passes/count", static_cast<unsigned int>(model.force_passes.size()));
       for (unsigned int p = 0; p < model.force_passes.size(); ++p)
         model.force_passes[p]->save(out, "passes/" + std::to_string(p));
+      for (const auto &[name, part] : extra)
+        part->save(out, "extra/" + name);
 
       out.write("loop/history_bytes", loop.history_bytes);
       write_records(out, "loop/triangle_vtu", loop.triangle_vtu);
@@ -208,7 +211,8 @@ namespace rc_fdem::app
   }
 
   void
-  Checkpoint::load(Model &model, ExplicitSolver &solver, LoopState &loop) const
+  Checkpoint::load(Model &model, ExplicitSolver &solver, LoopState &loop,
+                   const std::vector<NamedState> &extra) const
   {
     try
       {
@@ -219,6 +223,8 @@ namespace rc_fdem::app
           throw CheckpointError("it holds another set of effects (contact, bars, interlock)");
         for (unsigned int p = 0; p < model.force_passes.size(); ++p)
           model.force_passes[p]->load(*reader, "passes/" + std::to_string(p));
+        for (const auto &[name, part] : extra)
+          part->load(*reader, "extra/" + name);
         loop = records;
         std::vector<double> residuals;
         reader->read_sized("loop/residuals", residuals, 3);

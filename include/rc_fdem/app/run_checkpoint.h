@@ -28,6 +28,16 @@ namespace rc_fdem::app
     energy::EnergyLedger ledger;     // of the last history row
   };
 
+  /**
+   * A part of the run with state that is neither in the Model nor the solver (e.g. a
+   * stage sequence and its own passes): saved under `extra/<name>`.
+   */
+  struct NamedState
+  {
+    std::string          name;
+    checkpoint::Stateful *part;
+  };
+
   /** Bumped whenever the layout or meaning of a dataset changes. */
   inline constexpr unsigned int checkpoint_format_version = 1;
   inline constexpr const char  *checkpoint_file_name      = "checkpoint.h5";
@@ -46,7 +56,8 @@ namespace rc_fdem::app
    */
   std::uintmax_t
   write_checkpoint(const std::string &folder, const Scene &scene, const Model &model,
-                   const ExplicitSolver &solver, const LoopState &loop);
+                   const ExplicitSolver &solver, const LoopState &loop,
+                   const std::vector<NamedState> &extra = {});
 
   /** A checkpoint opened for a restart, its header checked against the scene and mesh. */
   class Checkpoint
@@ -58,7 +69,8 @@ namespace rc_fdem::app
 
     /** Loads the state into a model and solver built from the same scene. */
     void
-    load(Model &model, ExplicitSolver &solver, LoopState &loop) const;
+    load(Model &model, ExplicitSolver &solver, LoopState &loop,
+         const std::vector<NamedState> &extra = {}) const;
 
     const std::string &
     file() const
