@@ -208,7 +208,11 @@ namespace rc_fdem::app
     if (folder.create(restart_in_staging))
       restart->set_folder(folder.failed_path()); // the killed run's folder became .failed
     output::RunLog log(std::cout);
-    log.attach_file(folder.path() + "/log.txt");
+    // a restart goes on with the earlier run's log
+    const bool earlier_log = restart && std::filesystem::is_regular_file(restart->folder() + "/log.txt");
+    if (earlier_log)
+      std::filesystem::copy_file(restart->folder() + "/log.txt", folder.path() + "/log.txt");
+    log.attach_file(folder.path() + "/log.txt", earlier_log);
 
     const bool    with_fracture = !m.fracture_groups.empty();
     RunSummary    summary;

@@ -22,9 +22,9 @@ namespace rc_fdem::output
   }
 
   void
-  RunLog::attach_file(const std::string &name)
+  RunLog::attach_file(const std::string &name, const bool append)
   {
-    file.open(name);
+    file.open(name, append ? std::ios::app : std::ios::out);
     file << before_file << std::flush;
     before_file.clear();
   }

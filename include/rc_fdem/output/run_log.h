@@ -23,7 +23,7 @@ namespace rc_fdem::output
 
     /** From now on the log is also written to `file`, starting with what came before. */
     void
-    attach_file(const std::string &file);
+    attach_file(const std::string &file, bool append = false);
 
   private:
     std::ostream &console;
