@@ -582,12 +582,9 @@ TEST(FractureKernel, BrokenJointTurnedAboutItsEndMeasuresInFaceAFrame)
   turn_b(sign * 5.0 * M_PI / 180.0);
   const double far = (1.0 - joints::gauss_weight_first_end[1]) * L;
   EXPECT_NEAR(j.group->points[1].opening, -far * std::sin(5.0 * M_PI / 180.0), 1e-3 * far);
-  // closed along the edge from the pivot (e0 = 0) to e1 = -L sin 5 deg: dE/de1 = (k A / 2)(2 e1 / 3)
   const double kn = j.group->law.normal_penalty / j.h;
-  const double e1 = -L * std::sin(5.0 * M_PI / 180.0);
-  EXPECT_NEAR(j.group->points[1].end_opening, e1, 1e-9 * L);
-  EXPECT_NEAR(j.group->points[1].end_force, 0.5 * kn * j.area * 2.0 * e1 / 3.0,
-              1e-6 * std::abs(kn * j.area * e1));
+  EXPECT_NEAR(j.group->points[1].normal_traction, kn * j.group->points[1].opening,
+              1e-9 * std::abs(kn * j.group->points[1].opening));
   // 179 degrees the other way (swung out): B lies along A's line beyond the pivot; in
   // the mid-line frame this read an overlap of the order of L
   turn_b(-sign * 179.0 * M_PI / 180.0);
@@ -656,42 +653,8 @@ TEST(FractureKernel, WorkStaysTheForcesWorkWhenTheJointGoesOverToFaceAFrame)
   EXPECT_LT(largest_mismatch, 1e-3 * largest_step_work);
 }
 
-// The edge's compression of a broken joint, I = integral of min(e, 0)^2 along the edge:
-// the closed forms against a numerical integral, and their derivatives against central
-// differences, on both sides of the switch between the closed and the part-closed form.
-TEST(FractureKernel, BrokenJointCompressionIsTheOverlapIntegral)
-{
-  const double ka = 2.0; // (k A / 2) = 1: E = I
-  const auto   integral = [](const double e0, const double e1) {
-    const int n = 200000;
-    double    sum = 0.0;
-    for (int k = 0; k < n; ++k)
-      {
-        const double e = e0 + (e1 - e0) * (k + 0.5) / n;
-        sum += e < 0.0 ? e * e : 0.0;
-      }
-    return sum / n;
-  };
-  const double cases[][2] = {{-1.0, -2.0}, {-1.0, 0.5}, {0.5, -1.0}, {2.0, 1.0}, {-1e-3, 1.0}, {0.0, -1.0}};
-  for (const auto &c : cases)
-    {
-      const auto r = joints::broken_joint_compression(c[0], c[1], ka);
-      EXPECT_NEAR(r.energy, integral(c[0], c[1]), 1e-8) << c[0] << ", " << c[1];
-      const double h = 1e-6;
-      for (unsigned int e = 0; e < 2; ++e)
-        {
-          double up[2] = {c[0], c[1]}, down[2] = {c[0], c[1]};
-          up[e] += h, down[e] -= h;
-          const double d = (joints::broken_joint_compression(up[0], up[1], ka).energy -
-                            joints::broken_joint_compression(down[0], down[1], ka).energy) /
-                           (2.0 * h);
-          EXPECT_NEAR(r.force[e], d, 1e-6) << c[0] << ", " << c[1] << " end " << e;
-        }
-    }
-}
-
-// Broken and closed at one end only, open at the other: the joint's forces are still
-// the gradient of the overlap energy along the edge.
+// Broken, closed at one point and open at the other: the joint's forces are still the
+// gradient of its energy.
 TEST(FractureKernel, PartlyClosedBrokenJointForcesAreTheGradientOfItsEnergy)
 {
   OneJoint j;
@@ -703,16 +666,15 @@ TEST(FractureKernel, PartlyClosedBrokenJointForcesAreTheGradientOfItsEnergy)
   s.x[J.node_b1[0]] += 5e-6 * j.nx + 0.2 * L * j.tx, s.y[J.node_b1[0]] += 5e-6 * j.ny + 0.2 * L * j.ty;
   s.x[J.node_a1[0]] += 1e-6 * j.nx, s.y[J.node_a1[0]] += 1e-6 * j.ny;
   expect_forces_are_the_energy_gradient(j, 1e-10);
-  EXPECT_LT(j.group->points[0].end_opening * j.group->points[1].end_opening, 0.0); // part-closed
+  EXPECT_LT(j.group->points[0].opening * j.group->points[1].opening, 0.0); // part-closed
 }
 
 // The mechanism of the second 600 kg blow-up (doc/verification_stability.md 3): a joint
 // broken at one point, intact at the other, is a hinge about the intact Gauss point; its
-// fragment turned about it through its neighbour (the end beyond the hinge sank into it,
-// unseen by either Gauss point) until the faces were antiparallel. Faces turned apart by
-// more than 0.05 rad break the joint, and the broken joint's compression acts on the
-// overlap along the edge: the sunk end is pushed out.
-TEST(FractureKernel, HingedJointBreaksAndItsSunkEndIsPushedOut)
+// fragment turned about it through its neighbour until the faces were antiparallel and
+// the mid-line frame flipped. Faces turned apart by more than 0.05 rad break the joint
+// (then measured in face A's frame, which cannot flip).
+TEST(FractureKernel, HingedJointBreaksOnceItsFacesTurnApart)
 {
   OneJoint           j;
   const auto        &J  = j.group->joints;
@@ -720,7 +682,7 @@ TEST(FractureKernel, HingedJointBreaksAndItsSunkEndIsPushedOut)
   const double       ax = j.x0[J.node_a0[0]], ay = j.y0[J.node_a0[0]];
   const double       L  = std::hypot(j.x0[J.node_a1[0]] - ax, j.y0[J.node_a1[0]] - ay);
   const double       px = ax + t0 * L * j.tx, py = ay + t0 * L * j.ty; // the hinge
-  const auto turn_b = [&](const double angle, const bool energy) {
+  const auto turn_b = [&](const double angle) {
     const double c = std::cos(angle), s = std::sin(angle);
     for (const unsigned int i : j.side_b)
       {
@@ -728,30 +690,21 @@ TEST(FractureKernel, HingedJointBreaksAndItsSunkEndIsPushedOut)
         j.model.state.x[i] = px + c * dx - s * dy;
         j.model.state.y[i] = py + s * dx + c * dy;
       }
-    return (energy ? j.group->pass_with_energy : j.group->pass)(0, J.n_joints, *j.group, j.model.state,
-                                                                 j.model.slots, 1e-7);
+    j.group->pass(0, J.n_joints, *j.group, j.model.state, j.model.slots, 1e-7);
   };
   // the sense in which the second end opens and the first sinks into A
-  turn_b(1e-4, false);
+  turn_b(1e-4);
   const double sense = j.group->points[1].opening > 0.0 ? 1.0 : -1.0;
-  for (int k = 1; k <= 100; ++k) // to 0.04 rad: the open point breaks, the hinge holds
-    turn_b(sense * 0.04 * k / 100, false);
+  for (int k = 1; k <= 100; ++k) // to 0.045 rad: the open point breaks, the hinge holds
+    turn_b(sense * 0.045 * k / 100);
   EXPECT_TRUE(joints::is_broken(j.group->points[1].law));
   EXPECT_FALSE(joints::is_broken(j.group->points[0].law));
-  const double angle = sense * 0.06; // past the limit
-  const auto   r     = turn_b(angle, true);
-  ASSERT_EQ(J.n_joints, 1u); // closed at the first end: it stays
+  EXPECT_FALSE(j.group->points[0].in_face_a_frame);
+  turn_b(sense * 0.055); // past the limit
+  ASSERT_EQ(J.n_joints, 1u);
   EXPECT_TRUE(joints::is_broken(j.group->points[0].law));
-  // the ends in face A's frame: e0 = -t0 L sin(0.06), e1 = (1 - t0) L sin(0.06)
-  const double e0 = -t0 * L * std::sin(0.06), e1 = (1.0 - t0) * L * std::sin(0.06);
-  EXPECT_NEAR(j.group->points[0].end_opening, e0, 1e-9 * L);
-  EXPECT_NEAR(j.group->points[1].end_opening, e1, 1e-9 * L);
-  const double ka = j.group->law.normal_penalty / j.h * j.area;
-  EXPECT_NEAR(r.recoverable, joints::broken_joint_compression(e0, e1, ka).energy,
-              1e-9 * joints::broken_joint_compression(e0, e1, ka).energy);
-  EXPECT_GT(r.recoverable, 0.0);
-  // B's first end is pushed out of A, along A's normal
-  const double fbx = j.model.slots.fx[J.slot_b0[0]], fby = j.model.slots.fy[J.slot_b0[0]];
-  const double ex = j.x0[J.node_a1[0]] - ax, ey = j.y0[J.node_a1[0]] - ay;
-  EXPECT_GT(fbx * ey - fby * ex, 0.0); // along n = (t_y, -t_x) of face A
+  turn_b(sense * 0.06); // the step after: face A's frame
+  EXPECT_TRUE(j.group->points[0].in_face_a_frame && j.group->points[1].in_face_a_frame);
+  // sunk at the first end (the linear opening is negative there): it stays
+  EXPECT_FALSE(joints::is_removable(j.group->points[0], j.group->points[1]));
 }

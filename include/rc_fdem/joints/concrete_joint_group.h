@@ -23,11 +23,8 @@ namespace rc_fdem::joints
     double             opening = 0.0, sliding = 0.0;               // m, at the last pass
     double             normal_traction = 0.0, shear_traction = 0.0; // Pa, at the last pass
     // Broken at both points, the joint measures in face A's frame from then on
-    // (concrete_joint_pass.h, loop 2); set on both points at the switch. Its
-    // compression is then the overlap along the edge (broken_joint_compression.h):
-    // point p keeps end p's opening (m) and dE / de there (N), at the last pass.
-    bool   in_face_a_frame = false;
-    double end_opening = 0.0, end_force = 0.0;
+    // (concrete_joint_pass.h, loop 2); set on both points at the switch.
+    bool in_face_a_frame = false;
   };
 
   /** A joint that broke: where, when and how; its faces are free from then on. */

@@ -18,7 +18,6 @@
 // The arithmetic is the law's own, operation for operation: the results are the
 // same bits as calling evaluate_concrete_joint() at every point.
 
-#include <rc_fdem/joints/broken_joint_compression.h>
 #include <rc_fdem/joints/concrete_joint_group.h>
 
 #include <algorithm>
@@ -28,7 +27,7 @@ namespace rc_fdem::joints
 {
   namespace detail
   {
-    /** Joints per chunk: the scratch arrays (about 24 kB) stay in the L1 cache. */
+    /** Joints per chunk: the scratch arrays (about 18 kB) stay in the L1 cache. */
     inline constexpr unsigned int concrete_pass_chunk = 128;
 
     /**
@@ -135,14 +134,10 @@ namespace rc_fdem::joints
     alignas(64) double opening[2][chunk], sliding[2][chunk];
     alignas(64) double normal[2][chunk], shear[2][chunk];
     alignas(64) bool   below_elastic_limits[2][chunk];
-    // 1: the points' tractions and the mid-line couple are the joint's forces (loops 3
-    // and 4); 0: broken at both points, the edge's compression is (loops 2 and 3b)
+    // 1: the mid-line frame's couple; 0: broken at both points, face A's frame (loop 3b)
     alignas(64) double point_forces[chunk];
-    alignas(64) bool   turned_apart[chunk];   // faces turned apart past the limit
-    alignas(64) double extra_work[chunk];     // work not in loop 4's trapezoid, J
-    // joints broken at both points: measured in face A's frame, pressed along the edge
-    unsigned int in_face_a[chunk], n_in_face_a = 0;
-    double       end_sliding[2][chunk];
+    alignas(64) bool   turned_apart[chunk]; // faces turned apart past the limit
+    unsigned int       in_face_a[chunk], n_in_face_a = 0; // joints measured in face A's frame
 
     // 1. Frame and separations; the tractions of intact points below their limits.
 #pragma omp simd
@@ -150,7 +145,7 @@ namespace rc_fdem::joints
       {
         const auto [tx, ty, d0x, d0y, d1x, d1y] = joint_geometry(x, y, na0[i], na1[i], nb0[i], nb1[i]);
         tangent_x[i] = tx, tangent_y[i] = ty;
-        point_forces[i] = 1.0, extra_work[i] = 0.0;
+        point_forces[i] = 1.0;
         {
           const double ax = x[na1[i]] - x[na0[i]], ay = y[na1[i]] - y[na0[i]];
           const double bx = x[nb1[i]] - x[nb0[i]], by = y[nb1[i]] - y[nb0[i]];
@@ -181,73 +176,36 @@ namespace rc_fdem::joints
     const double inv_dt = 1.0 / dt;
     for (unsigned int i = 0; i < n; ++i)
       {
-        ConcreteJointPoint *const joint_points = points + 2 * i;
-        if (turned_apart[i]) // a hinge about one point: see detail::cos_turn_limit
-          joint_points[0].law.damage = joint_points[1].law.damage = 1.0;
         // Broken at both points, the joint is only the faces' compression, and the
         // mid-line is no frame for it: a fragment that turns about the joint makes the
         // faces antiparallel, the mid-line vanishes and its normal flips (the 600 kg
         // SS1a blow-up, doc/verification_stability.md 3). Face A's own frame cannot
-        // flip. The compression acts on the overlap along the whole edge
-        // (broken_joint_compression.h); its work is the trapezoid of dE / de over the
-        // ends' openings. The points keep the pressure at them (p_n / h) min(o, 0),
-        // for the output. At the switch the points' last separations are moved into
-        // the new frame, and the step's work is the old tractions' half over the
-        // points' increments in the old frame and the new forces' half over the ends'.
-        if (is_broken(joint_points[0].law) && is_broken(joint_points[1].law))
+        // flip. At the switch the last separations are moved into the new frame (by
+        // the difference of the two frames now), so that the trapezoid's increment
+        // stays the old frame's.
+        if (turned_apart[i]) // a hinge about one point: see detail::cos_turn_limit
+          points[2 * i].law.damage = points[2 * i + 1].law.damage = 1.0;
+        if (is_broken(points[2 * i].law) && is_broken(points[2 * i + 1].law))
           {
             const auto [tx, ty, d0x, d0y, d1x, d1y] =
               face_a_geometry(x, y, na0[i], na1[i], nb0[i], nb1[i]);
-            const bool switching = !joint_points[0].in_face_a_frame;
+            const bool switching = !points[2 * i].in_face_a_frame;
             tangent_x[i] = tx, tangent_y[i] = ty;
             point_forces[i] = 0.0;
             in_face_a[n_in_face_a++] = i;
-            double increment[2]; // of the points' openings in the old frame, at the switch
             for (unsigned int p = 0; p < 2; ++p)
               {
-                ConcreteJointPoint &point = joint_points[p];
+                ConcreteJointPoint &point = points[2 * i + p];
                 const double        w     = p == 0 ? w0 : w1;
                 const double dx = w * d0x + (1.0 - w) * d1x, dy = w * d0y + (1.0 - w) * d1y;
                 const double o = dx * ty - dy * tx, s = dx * tx + dy * ty;
                 if (switching)
                   {
-                    increment[p] = opening[p][i] - point.opening;
-                    extra_work[i] += 0.5 * area[i] *
-                                     (0.5 * point.normal_traction * increment[p] +
-                                      0.5 * point.shear_traction * (sliding[p][i] - point.sliding));
                     point.opening += o - opening[p][i], point.sliding += s - sliding[p][i];
                     point.in_face_a_frame = true;
                   }
                 opening[p][i] = o, sliding[p][i] = s;
-                // as the law gives it for a broken point (the same operations)
-                normal[p][i] = o < 0.0 ? law.normal_penalty * (1.0 / element_size[i]) * o : 0.0;
-                shear[p][i]  = 0.0;
               }
-            const double end_opening[2] = {d0x * ty - d0y * tx, d1x * ty - d1y * tx};
-            end_sliding[0][i] = d0x * tx + d0y * ty, end_sliding[1][i] = d1x * tx + d1y * ty;
-            const auto c = broken_joint_compression(end_opening[0], end_opening[1],
-                                                    area[i] * law.normal_penalty / element_size[i]);
-            double work = extra_work[i];
-            if (switching)
-              {
-                // the ends' increments from the points' (the opening is linear along the edge)
-                const double t0 = 1.0 - w0, t1 = 1.0 - w1;
-                const double slope = (increment[1] - increment[0]) / (t1 - t0);
-                const double end_increment[2] = {increment[0] - t0 * slope,
-                                                 increment[0] + (1.0 - t0) * slope};
-                for (unsigned int e = 0; e < 2; ++e)
-                  work += 0.5 * c.force[e] * end_increment[e];
-              }
-            else
-              for (unsigned int e = 0; e < 2; ++e)
-                work += 0.5 * (c.force[e] + joint_points[e].end_force) *
-                        (end_opening[e] - joint_points[e].end_opening);
-            extra_work[i] = work;
-            for (unsigned int e = 0; e < 2; ++e)
-              joint_points[e].end_opening = end_opening[e], joint_points[e].end_force = c.force[e];
-            if constexpr (with_energy)
-              result.recoverable += c.energy;
-            continue;
           }
         for (unsigned int p = 0; p < 2; ++p)
         {
@@ -315,7 +273,6 @@ namespace rc_fdem::joints
         // (0 for joints broken at both points, whatever |m|, which may vanish there)
         const double k = point_forces[i] * 0.5 * C /
                          (std::sqrt(mx * mx + my * my) + (1.0 - point_forces[i]));
-        f0x *= point_forces[i], f0y *= point_forces[i], f1x *= point_forces[i], f1y *= point_forces[i];
         const double cx = k * ty, cy = -k * tx; // k n
         sx[sa0[i]] = f0x - cx, sy[sa0[i]] = f0y - cy;
         sx[sa1[i]] = f1x + cx, sy[sa1[i]] = f1y + cy;
@@ -323,22 +280,20 @@ namespace rc_fdem::joints
         sx[sb1[i]] = -f1x + cx, sy[sb1[i]] = -f1y + cy;
       }
 
-    // 3b. Joints broken at both points: the edge's compression, Q_e = dE / de_e at
-    //     end e, is +Q_e n on A's end and -Q_e n on B's. Face A's frame turns with
-    //     face A alone (d e_e / d theta_A = s_e, the end's sliding), which adds a
-    //     couple on A's ends, -c n at a0 and +c n at a1, c = sum_e Q_e s_e / |a1 - a0|.
-    //     Without it a pressed, sliding plug did work the ledger did not see.
+    // 3b. Face A's frame turns with face A alone: d o / d theta_A = s, and the
+    //     gradient of the compression energy adds a couple on A's ends, -c n at a0 and
+    //     +c n at a1, c = sum over the points of (area / 2) sigma s / |a1 - a0| (the
+    //     shear of a broken point is zero). Without it a pressed, sliding plug did
+    //     work the ledger did not see.
     for (unsigned int k = 0; k < n_in_face_a; ++k)
       {
         const unsigned int i  = in_face_a[k];
         const double       ax = x[na1[i]] - x[na0[i]], ay = y[na1[i]] - y[na0[i]];
-        const double       q0 = points[2 * i].end_force, q1 = points[2 * i + 1].end_force;
-        const double c  = (q0 * end_sliding[0][i] + q1 * end_sliding[1][i]) / std::sqrt(ax * ax + ay * ay);
+        const double       c  = 0.5 * area[i] / std::sqrt(ax * ax + ay * ay) *
+                         (normal[0][i] * sliding[0][i] + normal[1][i] * sliding[1][i]);
         const double nx = tangent_y[i], ny = -tangent_x[i];
-        sx[sa0[i]] += (q0 - c) * nx, sy[sa0[i]] += (q0 - c) * ny;
-        sx[sa1[i]] += (q1 + c) * nx, sy[sa1[i]] += (q1 + c) * ny;
-        sx[sb0[i]] -= q0 * nx, sy[sb0[i]] -= q0 * ny;
-        sx[sb1[i]] -= q1 * nx, sy[sb1[i]] -= q1 * ny;
+        sx[sa0[i]] -= c * nx, sy[sa0[i]] -= c * ny;
+        sx[sa1[i]] += c * nx, sy[sa1[i]] += c * ny;
       }
 
     // 4. Work of the step and the points' new last values, summed in joint order
@@ -346,16 +301,15 @@ namespace rc_fdem::joints
     for (unsigned int i = 0; i < n; ++i)
       {
         const double half_area     = 0.5 * area[i];
-        double       work          = extra_work[i];
+        double       work          = 0.0;
         for (unsigned int p = 0; p < 2; ++p)
           {
             ConcreteJointPoint &point = points[2 * i + p];
             const double        o = opening[p][i], s = sliding[p][i];
             const double        sigma = normal[p][i], tau = shear[p][i];
             // trapezoid of traction over the separation increment of this step
-            work += point_forces[i] * half_area *
-                    (0.5 * (sigma + point.normal_traction) * (o - point.opening) +
-                     0.5 * (tau + point.shear_traction) * (s - point.sliding));
+            work += half_area * (0.5 * (sigma + point.normal_traction) * (o - point.opening) +
+                                 0.5 * (tau + point.shear_traction) * (s - point.sliding));
             point.opening = o, point.sliding = s;
             point.normal_traction = sigma, point.shear_traction = tau;
           }
