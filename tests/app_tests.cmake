@@ -266,6 +266,17 @@ rc_app_test(determinism.history_interval determinism check_output_invariance.cma
             -DSCENE_DIR=${RC_APP_SCENES}/fracture_determinism "-DHISTORY_INTERVALS=2e-5|1e-9")
 set_tests_properties(app.determinism.history_interval PROPERTIES LABELS "determinism;stability")
 
+# ------------------------------------------------------------------ stability
+# The heavy (600 kg, 8.0 m/s) drop-weight of the Toronto second and third impacts on the
+# undamaged beams, coarse (50 mm rectangle meshes) to 60 ms: each must run to its end
+# with its largest energy residual within 2e-3 and stay a hard case (broken joints).
+# The 25 mm runs: benchmarks/hard_cases/heavy_impact.sh; doc/verification_stability.md 3-4.
+foreach(beam ss1a ss2a ss3a no_stirrups)
+  rc_app_test(stability.600kg_${beam} stability check_hard_case.cmake
+              -DSCENE=${RC_APP_SCENES}/hard_600kg_${beam}/scene.prm -DBOUND=2e-3 -DMIN_BROKEN=150)
+  set_tests_properties(app.stability.600kg_${beam} PROPERTIES PROCESSORS 2 TIMEOUT 900)
+endforeach()
+
 # ------------------------------------------------------------------ restart
 # Checkpoint and restart (tests/scripts/check_restart.cmake, doc/checkpoint_restart.md):
 # a run stopped at a checkpoint (the test hook, SIGTERM, SIGKILL) and restarted must give

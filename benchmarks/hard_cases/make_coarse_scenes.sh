@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Writes the coarse 600 kg hard cases of the stability suite (tests/scenes/hard_600kg_*):
+# make_scene.py's Toronto beams on 50 mm rectangle meshes, drop-weight Mass = 600 kg with
+# its block made 300 x 569 mm (the same density, as heavy_impact.sh does), to 60 ms; and
+# SS1a's beam without its stirrups. usage: benchmarks/hard_cases/make_coarse_scenes.sh
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+scenes="$here/../../tests/scenes"
+preface() {
+  cat <<TEXT
+# Stability hard case (tests/app_tests.cmake, label stability; doc/verification_stability.md 4):
+# the scene below with a 600 kg drop-weight (block 300 x 569 mm, the same density) instead of
+# the 211 kg one its header describes$1, to 60 ms. Written by
+# benchmarks/hard_cases/make_coarse_scenes.sh; do not edit by hand.
+TEXT
+}
+for specimen in SS1a SS2a SS3a; do
+  name="${specimen,,}"
+  mkdir -p "$scenes/hard_600kg_$name"
+  { preface ","
+    python3 "$here/../saatci_impact/make_scene.py" --structured --element-size 0.05 "$specimen" 0.01 0.06 \
+            "${name}_600kg_coarse" |
+    sed -e "s|set Directory        = .*|set Directory        = out|" \
+        -e "s|set Mass\( *\)= 211|set Mass\1= 600|" \
+        -e "s|Upper right corner = 0.15, 0.661|Upper right corner = 0.15, 1.030|"
+  } > "$scenes/hard_600kg_$name/scene.prm"
+  grep -q "set Mass *= 600" "$scenes/hard_600kg_$name/scene.prm"
+done
+# SS1a without its stirrups (the bar line and its list entry removed)
+mkdir -p "$scenes/hard_600kg_no_stirrups"
+python3 - "$scenes/hard_600kg_ss1a/scene.prm" "$scenes/hard_600kg_no_stirrups/scene.prm" <<'PY'
+import sys
+text = open(sys.argv[1]).read()
+text = text.replace("its header describes,", "its header describes, and no stirrups")
+text = text.replace("set Bars        = bottom, top, stirrups", "set Bars        = bottom, top")
+text = text.replace("set Name        = ss1a_600kg_coarse", "set Name        = no_stirrups_600kg_coarse")
+start = text.index("subsection Bar stirrups")
+end = text.index("\nend\n", start) + len("\nend\n")
+open(sys.argv[2], "w").write(text[:start] + text[end:])
+PY
