@@ -265,3 +265,23 @@ set_tests_properties(app.determinism.rebar PROPERTIES PROCESSORS 2 LABELS "deter
 rc_app_test(determinism.history_interval determinism check_output_invariance.cmake
             -DSCENE_DIR=${RC_APP_SCENES}/fracture_determinism "-DHISTORY_INTERVALS=2e-5|1e-9")
 set_tests_properties(app.determinism.history_interval PROPERTIES LABELS "determinism;stability")
+
+# ------------------------------------------------------------------ sequence: impact sequences
+# Bad 'Impact <k>' input: exit 1 naming the file, the entry and the problem.
+rc_app_refused(sequence.missing_mass sequence 1 impact_missing_mass.prm ""
+               [[^rc_fdem: error in [^,]*impact_missing_mass\.prm, entry 'Impact 2/Drop-weight mass': missing: every impact needs the mass of its drop-weight \(> 0 kg\)]])
+rc_app_refused(sequence.negative_speed sequence 1 impact_negative_speed.prm ""
+               [[entry 'Impact 2/Speed': -8 m/s is not positive: give the downward speed as a positive number]])
+rc_app_refused(sequence.zero_gap sequence 1 impact_zero_gap.prm ""
+               [[entry 'Impact 2/Starting gap': 0 m is not positive: the drop-weight starts above the plate]])
+rc_app_refused(sequence.no_end sequence 1 impact_no_end.prm ""
+               [[entry 'Impact 2': the stage has no end: give 'Maximum duration', or the rest criterion]])
+rc_app_refused(sequence.without_drop_weight sequence 1 impact_without_drop_weight.prm ""
+               [[entry 'Bodies': a scene with 'Impact <k>' subsections needs a body with the role drop-weight]])
+# The three-impact scene against its references (history.csv, the summary with its
+# per-stage keys); what the stages must show is tests/unit/impact_sequence_test.cc.
+rc_app_test(sequence.three_impacts sequence run_regression.cmake
+            -DNUMDIFF=${NUMDIFF_EXECUTABLE} -DSCENE_DIR=${RC_APP_SCENES}/impact_sequence
+            -DTHREADS=2 -DRELATIVE_TOLERANCE=1e-6 -DABSOLUTE_TOLERANCE=1e-12)
+set_tests_properties(app.sequence.three_impacts PROPERTIES
+                     PROCESSORS 2 SKIP_REGULAR_EXPRESSION "SKIPPED: numdiff")

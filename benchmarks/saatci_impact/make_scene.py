@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes the scene of a Toronto drop-weight test (Saatci & Vecchio 2009: SS1a, SS2a or SS3a),
-first impact (211 kg at 8.0 m/s), as parameters/ss2a.prm does for SS2a: the whole beam on its
-supports under its hold-downs, the plate, the drop-weight as a body. What differs between the
+first impact alone (211 kg at 8.0 m/s), in one file (parameters/ss2a.prm holds the same beam and
+bodies, with the three impacts of the test: see --shipped): the whole beam on its supports under
+its hold-downs, the plate, the drop-weight as a body. What differs between the
 specimens (stirrup spacing, concrete) comes from ../saatci_static/specimens.py, a copy of
 ../../../shared/data/saatci2009/specimens.csv; the measured first-impact response from
 first_impact_results.csv is quoted in the header.
@@ -10,6 +11,13 @@ usage: make_scene.py SPECIMEN [AGGREGATE_SIZE=0.01] [END_TIME=0.03] [NAME=specim
                      [--element-size H=0.025] [--output FILE] [--mesh-dir DIR] [--remesh]
                      [--structured | --structured-steel]
 (AGGREGATE_SIZE 0: no aggregate interlock, the paper's model)
+
+       make_scene.py --shipped
+writes the shipped scenes instead: parameters/saatci_common.prm, the fragment the three
+specimens share (bodies, meshes, steels, the longitudinal bars, output, and the test's three
+impacts: 211 kg, 600 kg, 600 kg at 8.0 m/s, each ended at rest after a settling stage;
+doc/impact_sequences.md), and parameters/ss1a.prm, ss2a.prm, ss3a.prm, each its concrete and
+its stirrups and 'include saatci_common.prm'. The other arguments then keep their defaults.
 
 The bodies are unstructured, mirror-symmetric Gmsh meshes (symmetric_mesh.py): the beam at
 element size H, the plate, supports and hold-downs at H, the drop-weight at 2 H. Their .geo
@@ -40,7 +48,7 @@ MEASURED = {
 }
 
 arguments = argparse.ArgumentParser(description="Writes a Toronto drop-weight scene.")
-arguments.add_argument("specimen", choices=sorted(SPECIMENS))
+arguments.add_argument("specimen", choices=sorted(SPECIMENS), nargs="?", default="SS2a")
 arguments.add_argument("aggregate_size", nargs="?", type=float, default=0.01)
 arguments.add_argument("end_time", nargs="?", type=float, default=0.03)
 arguments.add_argument("scene_name", nargs="?", default=None)
@@ -54,7 +62,87 @@ arguments.add_argument("--structured", action="store_true",
                        "the same diagonal; for comparison) instead of the Gmsh meshes")
 arguments.add_argument("--structured-steel", action="store_true",
                        help="the Gmsh mesh for the beam only; the steel bodies as rectangles")
+arguments.add_argument("--shipped", action="store_true",
+                       help="write parameters/saatci_common.prm and parameters/ss1a.prm, ss2a.prm, "
+                       "ss3a.prm (the three impacts of each test)")
 args = arguments.parse_args()
+
+
+def shipped_scenes():
+    """The three shipped scenes from one fragment: runs this script for each specimen and
+    splits its scene into what differs (name, concrete, stirrups) and what does not."""
+    import subprocess
+    specimen_sections = ("subsection Material concrete", "subsection Bar stirrups")
+    common = None
+    for specimen_name in sorted(SPECIMENS):
+        scene = subprocess.run([sys.executable, os.path.abspath(__file__), specimen_name],
+                               check=True, capture_output=True, text=True).stdout
+        blocks = scene.strip("\n").split("\n\n")
+        header, rest = blocks[0], blocks[1:]
+        comment = "\n".join(l for l in header.split("\n") if l.startswith("#"))
+        lists = [l for l in header.split("\n") if not l.startswith("#") and not l.startswith("set Name")]
+        own, shared = [], ["\n".join(lists)]
+        for block in rest:
+            (own if any(h in block for h in specimen_sections)
+             else shared).append(block)
+        shared = [b.replace("  set Directory        = output/" + specimen_name.lower() + "\n", "")
+                  for b in shared]
+        text = "\n\n".join(shared)
+        if common is None:
+            common = text
+        elif text != common:
+            raise SystemExit("make_scene.py --shipped: the specimens differ outside their concrete "
+                             "and stirrups; the fragment cannot hold it")
+        comment = comment.replace("first impact: a 211 kg\n# drop-weight at 8.0 m/s",
+                                  "its three impacts: 211 kg,\n# then 600 kg twice, each at 8.0 m/s,")
+        with open(os.path.join(PARAMETERS, specimen_name.lower() + ".prm"), "w") as f:
+            f.write(comment + "\n# What the three specimens share is in saatci_common.prm "
+                    "(benchmarks/saatci_impact/make_scene.py --shipped).\n"
+                    f"set Name = {specimen_name.lower()}\ninclude saatci_common.prm\n\n" +
+                    "\n\n".join(own) + "\n")
+    impacts = "\n\n".join(IMPACT_SECTION.format(k=k, mass=mass) for k, mass in
+                          ((1, 211), (2, 600), (3, 600)))
+    with open(os.path.join(PARAMETERS, "saatci_common.prm"), "w") as f:
+        f.write(COMMON_HEADER + common.replace(TIME_SECTION_FIRST_IMPACT, TIME_SECTION_SEQUENCE) +
+                "\n\n" + SEQUENCE_SECTION + "\n\n" + impacts + "\n")
+
+
+COMMON_HEADER = """# What the Toronto a-series scenes (parameters/ss1a.prm, ss2a.prm, ss3a.prm) share: the
+# bodies on their Gmsh meshes, the steels and longitudinal bars, contact, output, and the
+# impact sequence of the test (Saatci & Vecchio 2009): 211 kg, then 600 kg twice, each at
+# 8.0 m/s on the beam the earlier impacts left. Each stage ends once the beam is at rest
+# (kinetic energy below 1 J and midspan speed below 1 mm/s for 2 ms, after the rebounded
+# weight was lifted away; settling damping 300 1/s, about the beam's first circular
+# frequency) or after 60 ms. The 600 kg weight keeps the 300 x 200 mm block and its mesh
+# (denser; a taller block would need another mesh). Included by the specimen files; written
+# by benchmarks/saatci_impact/make_scene.py --shipped. doc/impact_sequences.md.
+"""
+TIME_SECTION_FIRST_IMPACT = """subsection Time
+  set End time      = 0.03
+  set Safety factor = 0.5
+end"""
+TIME_SECTION_SEQUENCE = """subsection Time
+  set End time      = 0.25
+  set Safety factor = 0.5
+end"""
+SEQUENCE_SECTION = """subsection Impact sequence
+  set Midspan probe = midspan_deflection
+  set Removal lift  = 1
+end"""
+IMPACT_SECTION = """subsection Impact {k}
+  set Drop-weight mass      = {mass}
+  set Speed                 = 8
+  set Starting gap          = 0.001
+  set Maximum duration      = 0.06
+  set Rest kinetic energy   = 1
+  set Rest midspan velocity = 0.001
+  set Rest time             = 0.002
+  set Settling damping      = 300
+end"""
+
+if args.shipped:
+    shipped_scenes()
+    sys.exit(0)
 name = args.specimen
 specimen = SPECIMENS[name]
 concrete = concrete_of(specimen)

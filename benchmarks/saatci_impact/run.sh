@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A Toronto drop-weight test (SS1a, SS2a, SS3a), first impact: generates the scene
-# (make_scene.py; for the default arguments it is parameters/<specimen>.prm), runs it on two
+# (make_scene.py: the first impact alone, in one file; parameters/<specimen>.prm runs all three
+# impacts from the fragment parameters/saatci_common.prm), runs it on two
 # threads and compares the midspan deflection and the support reactions with the measured
 # first-impact response (../../../shared/data/saatci2009/first_impact_results.csv).
 # usage: benchmarks/saatci_impact/run.sh [SPECIMEN=SS2a] [AGGREGATE_SIZE=0.01] [END_TIME=0.03]

@@ -104,6 +104,16 @@ namespace rc_fdem::app
                         s.law.elastic_modulus, s.law.yield_stress, s.law.ultimate_stress);
         out += '\n';
       }
+    if (!scene.impacts.stages.empty())
+      {
+        out += format("    impact sequence: %zu impacts (doc/impact_sequences.md):", scene.impacts.stages.size());
+        for (const auto &k : scene.impacts.stages)
+          out += format(" %g kg at %g m/s%s", k.mass, k.speed, &k == &scene.impacts.stages.back() ? "" : ",");
+        out += format("; each ends %s; settling damping %g 1/s\n",
+                      scene.impacts.stages[0].ends_at_rest() ? "at rest or at its maximum duration" :
+                                                               "at its maximum duration",
+                      scene.impacts.stages[0].settling_damping);
+      }
     for (const auto &line : scene.implausible_values_allowed)
       out += "    allowed outside its plausible range ('Model/Allow implausible values'): " + line + "\n";
     if (!model.constraints.empty())

@@ -124,7 +124,15 @@ namespace rc_fdem::app
     {
       try
         {
-          prm.parse_input(file, "", skip_undefined);
+          // fragments named relative to the scene's folder (deal.II would open them
+          // relative to the working directory); a file without include lines is read as is
+          if (const std::string text = text_with_resolved_includes(file); text.empty())
+            prm.parse_input(file, "", skip_undefined);
+          else
+            {
+              std::istringstream in(text);
+              prm.parse_input(in, file, "", skip_undefined);
+            }
         }
       catch (const dealii::ExceptionBase &e)
         {
@@ -377,6 +385,7 @@ namespace rc_fdem::app
     output::Probe::declare_parameters(prm);
     prm.leave_subsection();
     declare_reinforcement_sections(prm, {{"<name>"}, {"<name>"}});
+    declare_impact_sections(prm, 0);
     std::ostringstream listing;
     prm.print_parameters(listing, ParameterHandler::PRM | ParameterHandler::KeepDeclarationOrder);
     out << with_ranges(listing.str());
@@ -404,6 +413,7 @@ namespace rc_fdem::app
     const auto constraint_names = checked_names(lists, "Constraints", file);
     const auto probe_names      = checked_names(lists, "Probes", file);
     const auto rebar_names      = reinforcement_names(lists, file);
+    const unsigned int n_impacts = count_impact_subsections(top_level_subsections(file), file);
     if (material_names.empty())
       throw InputError(file, "Materials", "lists no material");
     if (body_names.empty())
@@ -439,6 +449,7 @@ namespace rc_fdem::app
         prm.leave_subsection();
       }
     declare_reinforcement_sections(prm, rebar_names);
+    declare_impact_sections(prm, n_impacts);
     parse_file(prm, file, false);
     const auto entries = checked_entries(prm, file);
     prm.enter_subsection("Model");
@@ -560,6 +571,8 @@ namespace rc_fdem::app
         prm.leave_subsection();
       }
     scene.reinforcement = parse_reinforcement(prm, rebar_names, file);
+    scene.impacts       = parse_impact_sections(prm, n_impacts, file);
+    resolve_impact_parts(scene);
     return scene;
   }
 } // namespace rc_fdem::app

@@ -112,6 +112,47 @@ namespace rc_fdem::app
       return out;
     }
 
+    // summary.json's "stages": the figures of each impact (doc/impact_sequences.md)
+    std::string
+    stage_keys(const std::vector<StageResult> &stages)
+    {
+      std::string out = ",\n  \"stages\": [";
+      for (unsigned int k = 0; k < stages.size(); ++k)
+        {
+          const StageResult &r = stages[k];
+          char               buffer[2048];
+          std::snprintf(buffer, sizeof buffer,
+                        "%s\n    {\n"
+                        "      \"stage\": %u,\n"
+                        "      \"drop_mass_kg\": %.6g,\n"
+                        "      \"start_time_s\": %.9e,\n"
+                        "      \"end_time_s\": %.9e,\n"
+                        "      \"start_step\": %lu,\n"
+                        "      \"end_step\": %lu,\n"
+                        "      \"end_reason\": \"%s\",\n"
+                        "      \"weight_lifted_at_s\": %.9e,\n"
+                        "      \"peak_midspan_displacement_mm\": %.9e,\n"
+                        "      \"time_of_peak_ms\": %.9e,\n"
+                        "      \"residual_midspan_displacement_mm\": %.9e,\n"
+                        "      \"peak_impact_force_kN\": %.9e,\n"
+                        "      \"peak_support_reaction_kN\": %.9e,\n"
+                        "      \"broken_joints\": %u,\n"
+                        "      \"yielded_bars\": %u,\n"
+                        "      \"energy_residual\": %.6e,\n"
+                        "      \"settling_energy_J\": %.9e,\n"
+                        "      \"wall_time_s\": %.4f\n"
+                        "    }",
+                        k == 0 ? "" : ",", k + 1, r.drop_mass, r.start_time, r.end_time, r.start_step,
+                        r.end_step, r.end_reason.c_str(), r.weight_lifted_at,
+                        1e3 * r.peak_midspan_displacement, 1e3 * r.time_of_peak,
+                        1e3 * r.residual_midspan_displacement, 1e-3 * r.peak_impact_force,
+                        1e-3 * r.peak_support_reaction, r.broken_joints, r.yielded_bars,
+                        r.energy_residual, r.settling_energy, r.wall_time);
+          out += buffer;
+        }
+      return out + "\n  ]";
+    }
+
     // `reason` empty: the run finished; otherwise why it failed.
     void
     write_summary(const std::string &file, const Scene &scene, const RunSummary &s,
@@ -136,13 +177,12 @@ namespace rc_fdem::app
                     "  \"wall_time_s\": %.4f,\n"
                     "  \"triangle_steps_per_second\": %.4e,\n"
                     "  \"max_energy_residual\": %.6e,\n"
-                    "  \"final_energy_residual\": %.6e%s\n"
-                    "}\n",
+                    "  \"final_energy_residual\": %.6e%s",
                     json_escaped(scene.name).c_str(), s.n_triangles, s.n_joints, s.n_steps, s.end_time, s.dt,
                     s.dt_critical, s.dt / s.dt_critical, s.n_threads, s.wall_time, rate,
                     s.max_relative_residual, s.final_relative_residual,
                     with_fracture ? fracture_keys(s).c_str() : "");
-      out << buffer;
+      out << buffer << (s.stages.empty() ? "" : stage_keys(s.stages)) << "\n}\n";
     }
   } // namespace
 
@@ -201,6 +241,12 @@ namespace rc_fdem::app
       return c;
     };
     const auto start = std::chrono::steady_clock::now();
+    auto wall_seconds = [&]() {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    // scenes with 'Impact <k>' subsections: the stages, before the solver (the first
+    // drop-weight is part of the initial state)
+    std::optional<ImpactSequence> sequence;
     try
       {
         std::filesystem::copy_file(scene.file, folder.path() + "/scene.prm",
@@ -209,6 +255,11 @@ namespace rc_fdem::app
         std::vector<ForcePass *> passes;
         for (auto &p : m.force_passes)
           passes.push_back(p.get());
+        if (!scene.impacts.stages.empty())
+          {
+            sequence.emplace(scene, m, dt);
+            passes.push_back(sequence->settling_pass());
+          }
         ExplicitSolver solver({m.triangles, m.joints, m.bond_law, m.slots, m.state, m.constraints,
                                m.mesh.reference_x, m.mesh.reference_y, m.damping, m.gravity,
                                m.gravity_x, m.gravity_y, &m.fracture_groups, passes, &m.loads},
@@ -253,11 +304,15 @@ namespace rc_fdem::app
         std::vector<std::string> pass_columns;
         for (const auto &p : m.force_passes)
           p->history_names(pass_columns);
+        if (sequence)
+          sequence->history_names(pass_columns);
         std::vector<double> pass_values;
         auto collect_pass_values = [&]() {
           pass_values.clear();
           for (const auto &p : m.force_passes)
             p->history_values(pass_values);
+          if (sequence)
+            sequence->history_values(pass_values);
           return pass_values;
         };
         output::HistoryWriter history(folder.path() + "/history.csv", probe_names, with_fracture,
@@ -296,12 +351,15 @@ namespace rc_fdem::app
         output::ProgressMeter progress(n_steps, dt, progress_interval);
         for (unsigned long s = 0; s < n_steps; ++s)
           {
-            if (s % history_every == 0 || s + 1 == n_steps)
+            const bool history_step = s % history_every == 0 || s + 1 == n_steps;
+            if (history_step)
               {
                 for (unsigned int p = 0; p < m.probes.size(); ++p)
                   if (m.probes[p].quantity == output::Probe::Quantity::displacement)
                     probe_values[p] = m.probes[p].value(m.mesh, m.state, m.constraints);
                 ledger = solver.step_with_energy();
+                if (sequence)
+                  sequence->complete_ledger(ledger);
                 for (unsigned int p = 0; p < m.probes.size(); ++p)
                   if (m.probes[p].quantity != output::Probe::Quantity::displacement)
                     probe_values[p] = m.probes[p].value(m.mesh, m.state, m.constraints);
@@ -349,6 +407,19 @@ namespace rc_fdem::app
               solver.step();
             summary.n_steps  = solver.n_steps();
             summary.end_time = solver.time();
+            if (sequence)
+              {
+                const bool all_done =
+                  sequence->after_step(solver, history_step ? &ledger : nullptr, wall_seconds());
+                if (sequence->stage_ended())
+                  {
+                    log.print(sequence->report(sequence->results().back(), sequence->results().size() - 1));
+                    if (!all_done) // the crack pattern after each impact (the last one below)
+                      write_vtu(solver.time());
+                  }
+                if (all_done)
+                  break;
+              }
             if ((s + 1) % vtu_every == 0 && s + 1 != n_steps)
               write_vtu(solver.time());
             if (progress.due(s + 1) && s + 1 != n_steps)
@@ -361,6 +432,11 @@ namespace rc_fdem::app
         summary.n_steps   = solver.n_steps();
         summary.end_time  = solver.time();
         summary.wall_time = wall_in_steps;
+        if (sequence)
+          {
+            sequence->close_open_stage(&solver, "end time", wall_in_steps);
+            summary.stages = sequence->results();
+          }
         if (with_fracture)
           {
             const auto c = joint_counts();
@@ -374,7 +450,11 @@ namespace rc_fdem::app
              << " J, bond " << ledger.bond << " J, viscous " << ledger.viscous
              << " J, fracture " << ledger.fracture << " J, force passes (contact, bars, interlock) stored "
              << ledger.other_stored << " J, dissipated " << ledger.other_dissipated
-             << " J, external work " << ledger.external_work << " J, residual "
+             << " J, external work " << ledger.external_work
+             << (sequence ? " J, weight handling " + std::to_string(ledger.weight_handling) +
+                              " J, settling " + std::to_string(ledger.settling) :
+                            std::string())
+             << " J, residual "
              << ledger.residual() << " J (" << ledger.relative_residual() << " of "
              << ledger.scale << " J)\n"
              << "  " << summary.n_steps << " steps in " << wall_in_steps << " s: "
@@ -398,6 +478,11 @@ namespace rc_fdem::app
             const auto c = joint_counts();
             summary.n_damaged_joints = c.damaged, summary.n_broken_joints = c.broken;
             summary.fracture_dissipation = ledger.fracture;
+          }
+        if (sequence)
+          {
+            sequence->close_open_stage(nullptr, "failed", summary.wall_time);
+            summary.stages = sequence->results();
           }
         try
           {

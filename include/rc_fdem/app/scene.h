@@ -1,6 +1,7 @@
 #pragma once
 
 #include <rc_fdem/contact/contact_settings.h>
+#include <rc_fdem/app/impact_input.h>
 #include <rc_fdem/app/reinforcement_input.h>
 #include <rc_fdem/loading/constraint.h>
 #include <rc_fdem/material/concrete_fracture.h>
@@ -100,6 +101,7 @@ namespace rc_fdem::app
     ReinforcementInput                     reinforcement; // bars and steels; empty: none
     TimeControl                            time;
     OutputControl                          output;
+    ImpactSequenceInput                    impacts; // no stages: one run to 'Time/End time'
   };
 
   /** Reads and checks a scene; throws InputError. */

@@ -1,15 +1,34 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace rc_fdem::app
 {
   /**
    * Reads the scene file as text and refuses what deal.II's ParameterHandler would
    * accept silently: a subsection opened twice or an entry set twice in one
-   * subsection (the later value would replace the earlier without a word). Throws
-   * InputError naming the entry (or subsection) and both lines.
+   * subsection (the later value would replace the earlier without a word), also
+   * across the files it includes. Throws InputError naming the entry (or
+   * subsection) and both lines.
    */
   void
   check_for_repetitions(const std::string &file);
+
+  /**
+   * The names of the subsections opened at the top level of the scene file and of
+   * the files it includes, in the order they appear (e.g. "Impact 1").
+   */
+  std::vector<std::string>
+  top_level_subsections(const std::string &file);
+
+  /**
+   * 'include <fragment>' lines: a relative fragment path is taken relative to the
+   * folder of the file that includes it (deal.II 9.4 opens it relative to the working
+   * directory). The text of `file` with every include line's path made absolute, line
+   * for line (so that deal.II's messages keep their line numbers); empty if the file
+   * has no include line. A fragment must exist and include nothing itself.
+   */
+  std::string
+  text_with_resolved_includes(const std::string &file);
 } // namespace rc_fdem::app

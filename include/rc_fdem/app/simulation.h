@@ -1,5 +1,6 @@
 #pragma once
 
+#include <rc_fdem/app/impact_sequence.h>
 #include <rc_fdem/app/model.h>
 #include <rc_fdem/app/scene.h>
 #include <rc_fdem/output/output_directory.h>
@@ -33,6 +34,8 @@ namespace rc_fdem::app
     // scenes with fracture only (written to summary.json only then)
     unsigned int  n_damaged_joints = 0, n_broken_joints = 0;
     double        fracture_dissipation = 0.0;
+    // scenes with impacts only: one per impact (written to summary.json only then)
+    std::vector<StageResult> stages;
   };
 
   /**

@@ -7,12 +7,16 @@ namespace rc_fdem::energy
 {
   /**
    * The energy balance of a run at one instant, J:
-   *   initial + external work = kinetic + strain + bond + viscous + fracture
-   *                             + other stored + other dissipated + residual.
+   *   initial + external work + weight handling
+   *     = kinetic + strain + bond + viscous + fracture + other stored + other dissipated
+   *       + settling + residual.
    * External work is done by moving constraints and by gravity; the other terms are
    * those of the force passes (contact, bars, interlock), each broken down in history.csv. The residual is what
    * the time integration did not conserve; it is judged against the largest energy
-   * the run has seen.
+   * the run has seen. Weight handling and settling are those of impact sequences
+   * (app::ImpactSequence; zero, and adding nothing, in other scenes): the work done by
+   * lifting rebounded drop-weights away and placing new ones, and the work removed by
+   * the settling stages' damping.
    */
   struct EnergyLedger
   {
@@ -25,13 +29,16 @@ namespace rc_fdem::energy
     double other_stored     = 0.0; // force passes: penalty energy of contacts, bars, interlock springs
     double other_dissipated = 0.0; // force passes: friction, plastic work, interlock slip
     double external_work = 0.0;
+    double weight_handling = 0.0; // impact sequences: work of lifting away and placing drop-weights
+    double settling        = 0.0; // impact sequences: removed by the settling damping
     double initial       = 0.0; // kinetic + stored energy at t = 0
     double scale         = 0.0; // largest energy magnitude seen so far
 
     double
     residual() const
     {
-      return initial + external_work - (kinetic + strain + bond + viscous + fracture + other_stored + other_dissipated);
+      return initial + external_work + weight_handling -
+             (kinetic + strain + bond + viscous + fracture + other_stored + other_dissipated + settling);
     }
 
     double
@@ -44,8 +51,9 @@ namespace rc_fdem::energy
     void
     update_scale()
     {
-      scale = std::max({scale, std::abs(initial), kinetic + strain + bond + viscous + fracture + other_stored + other_dissipated,
-                        std::abs(external_work)});
+      scale = std::max({scale, std::abs(initial),
+                        kinetic + strain + bond + viscous + fracture + other_stored + other_dissipated + settling,
+                        std::abs(external_work), std::abs(weight_handling)});
     }
   };
 } // namespace rc_fdem::energy

@@ -124,6 +124,13 @@ namespace rc_fdem::rebar
     void
     add_stiffness_bound(std::vector<double> &extra) const;
 
+    /** Bar joints (crack crossings) whose steel has yielded, as of the last energy pass. */
+    unsigned int
+    n_yielded_joints() const
+    {
+      return n_joints_yielded;
+    }
+
     /** Element state for output: 0 elastic, 1 yielded, 2 ruptured. */
     double
     element_state(unsigned int e) const;

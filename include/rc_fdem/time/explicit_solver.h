@@ -81,6 +81,17 @@ namespace rc_fdem
       return threads;
     }
 
+    /**
+     * Stored energy of the triangles and elastic-bond joints at the current positions,
+     * J (read-only): what an impact sequence books when it moves a drop-weight.
+     */
+    double
+    elastic_energy() const
+    {
+      double bond = 0.0;
+      return stored_energy(bond);
+    }
+
     /** Fastest node, inverted triangles: checked on history steps (read-only). */
     StateExtremes
     state_extremes() const

@@ -1,0 +1,150 @@
+#pragma once
+
+#include <rc_fdem/app/model.h>
+#include <rc_fdem/app/scene.h>
+#include <rc_fdem/energy/energy_ledger.h>
+#include <rc_fdem/loading/settling_damping.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rc_fdem
+{
+  class ExplicitSolver;
+}
+namespace rc_fdem::contact
+{
+  class ContactPass;
+}
+
+namespace rc_fdem::app
+{
+  /** What one impact of a sequence gave (summary.json 'stages'). */
+  struct StageResult
+  {
+    double       drop_mass = 0.0;            // kg
+    double       start_time = 0.0, end_time = 0.0; // s, of the run
+    unsigned long start_step = 0, end_step = 0;
+    std::string  end_reason;                 // "at rest", "maximum duration", "end time", "failed"
+    double       weight_lifted_at = -1.0;    // s of the run; < 0: not lifted
+    double       peak_midspan_displacement = 0.0; // m, downward positive
+    double       time_of_peak = 0.0;         // s after the stage's start
+    double       residual_midspan_displacement = 0.0; // m, downward positive, at the end
+    double       peak_impact_force = 0.0;    // N, drop-weight on plate, downward positive
+    double       peak_support_reaction = 0.0; // N, the largest of the supports' upward reactions
+    unsigned int broken_joints = 0;          // of the beam, at the end (all stages so far)
+    unsigned int yielded_bars  = 0;          // bar elements and bar joints yielded (or ruptured), at the end
+    double       energy_residual = 0.0;      // largest relative residual during the stage
+    double       settling_energy = 0.0;      // J the settling damping removed in the stage
+    double       wall_time = 0.0;            // s
+  };
+
+  /**
+   * Runs the impacts of a scene one after another on the same model
+   * (doc/impact_sequences.md). Made before the solver: it places the first
+   * drop-weight (its mass, speed and gap) into the initial state. After every step
+   * it samples the midspan probe, the impact force and the support reactions; once
+   * the weight has rebounded off the plate it lifts it away and holds it (fixed),
+   * switches on the stage's settling damping, and ends the stage by its criterion;
+   * then it places the next weight. Lifting and placing change the model's energy:
+   * that work is the ledger term weight_handling; the damping's is settling.
+   */
+  class ImpactSequence
+  {
+  public:
+    ImpactSequence(const Scene &scene, Model &model, double dt);
+
+    /** The settling damping, to run among the force passes (after the model's). */
+    ForcePass *
+    settling_pass()
+    {
+      return &settling;
+    }
+
+    /** Its history.csv columns: the stage, weight handling and settling work. */
+    void
+    history_names(std::vector<std::string> &names) const;
+    void
+    history_values(std::vector<double> &values) const;
+
+    /** Adds the sequence's ledger terms to a ledger of the solver (and the scale). */
+    void
+    complete_ledger(energy::EnergyLedger &ledger);
+
+    /**
+     * After each step. `ledger`: the completed ledger of this step if it was a
+     * history step, else nullptr. Returns true when the last stage has ended.
+     */
+    bool
+    after_step(const ExplicitSolver &solver, const energy::EnergyLedger *ledger, double wall_time);
+
+    /** A stage ended in the last after_step() (a moment for a VTU snapshot). */
+    bool
+    stage_ended() const
+    {
+      return just_ended;
+    }
+
+    /** Records the open stage as ending now (the run stopped: end time or failure). */
+    void
+    close_open_stage(const ExplicitSolver *solver, const std::string &reason, double wall_time);
+
+    const std::vector<StageResult> &
+    results() const
+    {
+      return finished;
+    }
+    unsigned int
+    current_stage() const
+    {
+      return stage;
+    }
+
+    /** One line per ended stage for the log. */
+    std::string
+    report(const StageResult &r, unsigned int k) const;
+
+  private:
+    enum class Phase
+    {
+      impact,  // the weight falls, strikes, rebounds
+      settling // the weight is lifted away; the beam comes to rest
+    };
+
+    void
+    start_stage(const ExplicitSolver *solver, double wall_time);
+    void
+    place_weight(unsigned int k, bool initial);
+    void
+    lift_weight(const ExplicitSolver &solver);
+    void
+    end_stage(const ExplicitSolver &solver, const std::string &reason, double wall_time);
+    double
+    weight_energy_terms(const ExplicitSolver &solver) const; // stored + kinetic - gravity work
+    double
+    midspan_displacement() const;
+    double
+    midspan_velocity() const;
+
+    const Scene                &scene;
+    Model                      &model;
+    double                      dt;
+    const ImpactSequenceInput  &input;
+    const contact::ContactPass *contact = nullptr;
+    loading::SettlingDamping    settling;
+
+    std::vector<unsigned int> weight_nodes, plate_nodes, support_bodies;
+    std::vector<double>       weight_base_mass; // per weight node, as built
+    double                    base_mass = 0.0;   // kg, the weight as built
+    double                    weight_handling = 0.0, energy_scale = 0.0;
+
+    unsigned int stage = 0; // index of the running stage
+    Phase        phase = Phase::impact;
+    bool         struck = false, just_ended = false, done = false;
+    double       rest_since = -1.0;
+    double       settling_at_start = 0.0, wall_at_start = 0.0;
+    StageResult  open;
+    std::vector<StageResult> finished;
+  };
+} // namespace rc_fdem::app

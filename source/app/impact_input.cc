@@ -1,0 +1,202 @@
+#include <rc_fdem/app/impact_input.h>
+#include <rc_fdem/app/scene.h>
+#include <rc_fdem/base/input_error.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+
+namespace rc_fdem::app
+{
+  namespace
+  {
+    namespace Patterns = dealii::Patterns;
+
+    std::string
+    number(const double x)
+    {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    }
+
+    void
+    declare_stage(dealii::ParameterHandler &prm)
+    {
+      prm.declare_entry("Drop-weight mass", "0", Patterns::Double(0.0),
+                        "Mass of this impact's drop-weight [kg] (required). The weight keeps "
+                        "the drop-weight body's shape; its density is scaled to the mass.");
+      prm.declare_entry("Speed", "0", Patterns::Double(),
+                        "Downward speed of the drop-weight at the start of the stage [m/s] "
+                        "(required, positive).");
+      prm.declare_entry("Starting gap", "0.001", Patterns::Double(),
+                        "Gap between the drop-weight's bottom and the impact plate's current "
+                        "top at the start of the stage [m] (positive).");
+      prm.declare_entry("Maximum duration", "0", Patterns::Double(0.0),
+                        "The stage ends at the latest after this time [s]; 0: no limit (then "
+                        "the rest criterion must be given).");
+      prm.declare_entry("Rest kinetic energy", "0", Patterns::Double(0.0),
+                        "The beam is at rest when the kinetic energy of the model is below "
+                        "this [J] ... (0: no rest criterion)");
+      prm.declare_entry("Rest midspan velocity", "0", Patterns::Double(0.0),
+                        "... and the speed of the midspan probe below this [m/s] ...");
+      prm.declare_entry("Rest time", "0", Patterns::Double(0.0),
+                        "... on every history row for this long [s]; the stage then ends. "
+                        "Checked only after the drop-weight was lifted away.");
+      prm.declare_entry("Settling damping", "0", Patterns::Double(0.0),
+                        "Mass-proportional damping alpha [1/s] (force -alpha m v on every "
+                        "node) from the lifting of the drop-weight to the end of the stage: "
+                        "dynamic relaxation to the residual state; its work is the ledger "
+                        "term 'settling'. 0: none.");
+    }
+  } // namespace
+
+  unsigned int
+  count_impact_subsections(const std::vector<std::string> &names, const std::string &file)
+  {
+    std::vector<unsigned int> numbers;
+    for (const auto &name : names)
+      if (name.rfind("Impact ", 0) == 0 && name != "Impact sequence")
+        {
+          const std::string k = name.substr(7);
+          char             *end = nullptr;
+          const long        n   = std::strtol(k.c_str(), &end, 10);
+          if (k.empty() || *end != '\0' || n < 1 || n > 1000)
+            throw InputError(file, name, "an impact subsection is named 'Impact <k>', k = 1, 2, ...");
+          numbers.push_back(n);
+        }
+    std::sort(numbers.begin(), numbers.end());
+    for (unsigned int i = 0; i < numbers.size(); ++i)
+      if (numbers[i] != i + 1)
+        throw InputError(file, "Impact " + std::to_string(i + 1),
+                         "missing: the impacts must be numbered 1, 2, ... without gaps (found "
+                         "'Impact " + std::to_string(numbers[i]) + "')");
+    return numbers.size();
+  }
+
+  void
+  declare_impact_sections(dealii::ParameterHandler &prm, const unsigned int n_impacts)
+  {
+    prm.enter_subsection("Impact sequence");
+    prm.declare_entry("Midspan probe", "", Patterns::Anything(),
+                      "Scenes with 'Impact <k>' subsections: the displacement probe (y) whose "
+                      "peak, residual and speed the stages report and test (a name from "
+                      "'Probes').");
+    prm.declare_entry("Removal lift", "1", Patterns::Double(0.0),
+                      "How far the drop-weight is lifted (and then held) once it has "
+                      "rebounded off the plate, so that it does not strike again [m].");
+    prm.leave_subsection();
+    if (n_impacts == 0)
+      {
+        prm.enter_subsection("Impact <k>");
+        declare_stage(prm);
+        prm.leave_subsection();
+      }
+    for (unsigned int k = 1; k <= n_impacts; ++k)
+      {
+        prm.enter_subsection("Impact " + std::to_string(k));
+        declare_stage(prm);
+        prm.leave_subsection();
+      }
+  }
+
+  ImpactSequenceInput
+  parse_impact_sections(dealii::ParameterHandler &prm, const unsigned int n_impacts,
+                        const std::string &file)
+  {
+    ImpactSequenceInput in;
+    prm.enter_subsection("Impact sequence");
+    in.midspan_probe = prm.get("Midspan probe");
+    in.removal_lift  = prm.get_double("Removal lift");
+    prm.leave_subsection();
+    for (unsigned int k = 1; k <= n_impacts; ++k)
+      {
+        const std::string section = "Impact " + std::to_string(k);
+        prm.enter_subsection(section);
+        ImpactStageInput s;
+        s.mass                  = prm.get_double("Drop-weight mass");
+        s.speed                 = prm.get_double("Speed");
+        s.gap                   = prm.get_double("Starting gap");
+        s.maximum_duration      = prm.get_double("Maximum duration");
+        s.rest_kinetic_energy   = prm.get_double("Rest kinetic energy");
+        s.rest_midspan_velocity = prm.get_double("Rest midspan velocity");
+        s.rest_time             = prm.get_double("Rest time");
+        s.settling_damping      = prm.get_double("Settling damping");
+        prm.leave_subsection();
+        if (s.mass <= 0.0)
+          throw InputError(file, section + "/Drop-weight mass",
+                           "missing: every impact needs the mass of its drop-weight (> 0 kg)");
+        if (s.speed == 0.0)
+          throw InputError(file, section + "/Speed",
+                           "missing: every impact needs the drop-weight's downward speed (> 0 m/s)");
+        if (s.speed < 0.0)
+          throw InputError(file, section + "/Speed",
+                           number(s.speed) + " m/s is not positive: give the downward speed "
+                           "as a positive number (the weight always moves down)");
+        if (s.gap <= 0.0)
+          throw InputError(file, section + "/Starting gap",
+                           number(s.gap) + " m is not positive: the drop-weight starts above the "
+                           "plate, not touching or inside it");
+        const bool any_rest =
+          s.rest_kinetic_energy > 0.0 || s.rest_midspan_velocity > 0.0 || s.rest_time > 0.0;
+        if (any_rest)
+          for (const auto &[entry, value] :
+               {std::pair<const char *, double>{"Rest kinetic energy", s.rest_kinetic_energy},
+                {"Rest midspan velocity", s.rest_midspan_velocity},
+                {"Rest time", s.rest_time}})
+            if (value <= 0.0)
+              throw InputError(file, section + "/" + entry,
+                               "missing: the rest criterion needs 'Rest kinetic energy', 'Rest "
+                               "midspan velocity' and 'Rest time' (each > 0)");
+        if (!any_rest && s.maximum_duration <= 0.0)
+          throw InputError(file, section,
+                           "the stage has no end: give 'Maximum duration', or the rest criterion "
+                           "('Rest kinetic energy', 'Rest midspan velocity', 'Rest time'), or both");
+        in.stages.push_back(s);
+      }
+    return in;
+  }
+
+  void
+  resolve_impact_parts(Scene &scene)
+  {
+    ImpactSequenceInput &in = scene.impacts;
+    if (in.stages.empty())
+      return;
+    const std::string &file = scene.file;
+    auto one_body = [&](const BodyRole role, const char *what) {
+      int found = -1;
+      for (unsigned int b = 0; b < scene.bodies.size(); ++b)
+        if (scene.bodies[b].role == role)
+          {
+            if (found >= 0)
+              throw InputError(file, "Bodies",
+                               std::string("a scene with impacts has one ") + what + "; '" +
+                                 scene.bodies[found].name + "' and '" + scene.bodies[b].name + "' are both one");
+            found = b;
+          }
+      if (found < 0)
+        throw InputError(file, "Bodies",
+                         std::string("a scene with 'Impact <k>' subsections needs a body with the role ") + what);
+      return static_cast<unsigned int>(found);
+    };
+    in.drop_weight = one_body(BodyRole::drop_weight, "drop-weight");
+    in.plate       = one_body(BodyRole::impact_plate, "impact plate");
+    if (in.midspan_probe.empty())
+      throw InputError(file, "Impact sequence/Midspan probe",
+                       "missing: a scene with impacts names the displacement probe at midspan");
+    const auto it = std::find_if(scene.probes.begin(), scene.probes.end(),
+                                 [&](const output::Probe &p) { return p.name == in.midspan_probe; });
+    if (it == scene.probes.end())
+      throw InputError(file, "Impact sequence/Midspan probe",
+                       "'" + in.midspan_probe + "' is not one of the probes listed in 'Probes'");
+    if (it->quantity != output::Probe::Quantity::displacement || it->component != 1)
+      throw InputError(file, "Impact sequence/Midspan probe",
+                       "'" + in.midspan_probe + "' must be a displacement probe of component y");
+    in.probe = it - scene.probes.begin();
+    double lightest = in.stages.front().mass;
+    for (const auto &s : in.stages)
+      lightest = std::min(lightest, s.mass);
+    scene.bodies[in.drop_weight].mass = lightest;
+  }
+} // namespace rc_fdem::app

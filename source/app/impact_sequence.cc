@@ -1,0 +1,301 @@
+#include <rc_fdem/app/impact_sequence.h>
+#include <rc_fdem/contact/contact_pass.h>
+#include <rc_fdem/time/explicit_solver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+namespace rc_fdem::app
+{
+  ImpactSequence::ImpactSequence(const Scene &scene, Model &model, const double dt)
+    : scene(scene)
+    , model(model)
+    , dt(dt)
+    , input(scene.impacts)
+    , settling(model.state.n_nodes())
+  {
+    for (const auto &p : model.force_passes)
+      if (const auto *c = dynamic_cast<const contact::ContactPass *>(p.get()))
+        contact = c;
+    const auto &body_of = model.mesh.triangle_body;
+    const unsigned int n_tri = model.mesh.n_triangles;
+    for (unsigned int a = 0; a < 3; ++a)
+      for (unsigned int e = 0; e < n_tri; ++e)
+        {
+          const unsigned int node = a * n_tri + e;
+          if (body_of[e] == input.drop_weight)
+            weight_nodes.push_back(node);
+          else if (body_of[e] == input.plate)
+            plate_nodes.push_back(node);
+        }
+    for (unsigned int b = 0; b < scene.bodies.size(); ++b)
+      if (scene.bodies[b].role == BodyRole::support)
+        support_bodies.push_back(b);
+    for (const unsigned int i : weight_nodes)
+      {
+        weight_base_mass.push_back(model.state.mass[i]);
+        base_mass += model.state.mass[i];
+      }
+    // a scene without other force passes has no load buffer yet
+    if (model.loads.fx.size() != model.state.n_nodes())
+      model.loads.resize(model.state.n_nodes());
+    place_weight(0, true);
+    start_stage(nullptr, 0.0);
+  }
+
+  void
+  ImpactSequence::history_names(std::vector<std::string> &names) const
+  {
+    names.push_back("stage");
+    names.push_back("weight_handling_J");
+    names.push_back("settling_J");
+  }
+
+  void
+  ImpactSequence::history_values(std::vector<double> &values) const
+  {
+    values.push_back(stage + 1);
+    values.push_back(weight_handling);
+    values.push_back(settling.removed_energy());
+  }
+
+  void
+  ImpactSequence::complete_ledger(energy::EnergyLedger &ledger)
+  {
+    ledger.weight_handling = weight_handling;
+    ledger.settling        = settling.removed_energy();
+    ledger.scale           = std::max(ledger.scale, energy_scale);
+    ledger.update_scale();
+    energy_scale            = ledger.scale;
+    open.energy_residual    = std::max(open.energy_residual, ledger.relative_residual());
+  }
+
+  double
+  ImpactSequence::midspan_displacement() const
+  {
+    return model.probes[input.probe].value(model.mesh, model.state, model.constraints);
+  }
+
+  double
+  ImpactSequence::midspan_velocity() const
+  {
+    const auto &nodes = model.probes[input.probe].nodes;
+    double      v     = 0.0;
+    for (const unsigned int i : nodes)
+      v += model.state.vy[i];
+    return nodes.empty() ? 0.0 : v / nodes.size();
+  }
+
+  // What the ledger counts of the whole model's stored energy and of the weight's
+  // kinetic energy and gravity work; moving the weight changes it by the handling work.
+  double
+  ImpactSequence::weight_energy_terms(const ExplicitSolver &solver) const
+  {
+    const NodalState &s = model.state;
+    double kinetic = 0.0, gravity_work = 0.0;
+    for (const unsigned int i : weight_nodes)
+      {
+        kinetic += 0.5 * s.mass[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
+        if (model.gravity)
+          gravity_work += s.mass[i] * (model.gravity_x * (s.x[i] - model.mesh.reference_x[i]) +
+                                       model.gravity_y * (s.y[i] - model.mesh.reference_y[i]));
+      }
+    return solver.elastic_energy() + kinetic - gravity_work;
+  }
+
+  void
+  ImpactSequence::place_weight(const unsigned int k, const bool initial)
+  {
+    const ImpactStageInput &in = input.stages[k];
+    NodalState             &s  = model.state;
+    double plate_top = -std::numeric_limits<double>::infinity();
+    for (const unsigned int i : plate_nodes)
+      plate_top = std::max(plate_top, s.y[i]);
+    double bottom = std::numeric_limits<double>::infinity();
+    for (const unsigned int i : weight_nodes)
+      bottom = std::min(bottom, model.mesh.reference_y[i]);
+    // the weight's reference shape, its bottom `gap` above the plate, at rest relative
+    // to itself, moving down; the same shape with the density scaled to the mass
+    const double lift  = plate_top + in.gap - bottom;
+    const double scale = in.mass / base_mass;
+    for (unsigned int j = 0; j < weight_nodes.size(); ++j)
+      {
+        const unsigned int i = weight_nodes[j];
+        if (initial) // the state at t = 0 is the reference
+          model.mesh.reference_y[i] += lift;
+        s.x[i]    = model.mesh.reference_x[i];
+        s.y[i]    = initial ? model.mesh.reference_y[i] : model.mesh.reference_y[i] + lift;
+        s.vx[i]   = 0.0;
+        s.vy[i]   = -in.speed;
+        s.mass[i] = scale * weight_base_mass[j];
+        s.inverse_mass_x[i] = s.inverse_mass_y[i] = 1.0 / s.mass[i];
+      }
+  }
+
+  void
+  ImpactSequence::lift_weight(const ExplicitSolver &solver)
+  {
+    const double before = weight_energy_terms(solver);
+    NodalState  &s      = model.state;
+    for (const unsigned int i : weight_nodes)
+      {
+        // a rigid lift keeps its shape (and stored energy); held: inverse mass 0
+        s.y[i] += input.removal_lift;
+        s.vx[i] = s.vy[i]   = 0.0;
+        s.inverse_mass_x[i] = s.inverse_mass_y[i] = 0.0;
+      }
+    weight_handling += weight_energy_terms(solver) - before;
+    open.weight_lifted_at = solver.time();
+    phase                 = Phase::settling;
+    settling.set_coefficient(input.stages[stage].settling_damping);
+  }
+
+  void
+  ImpactSequence::start_stage(const ExplicitSolver *solver, const double wall_time)
+  {
+    open                   = StageResult{};
+    open.drop_mass         = input.stages[stage].mass;
+    open.start_time        = solver ? solver->time() : 0.0;
+    open.start_step        = solver ? solver->n_steps() : 0;
+    phase                  = Phase::impact;
+    struck                 = false;
+    rest_since             = -1.0;
+    settling_at_start      = settling.removed_energy();
+    wall_at_start          = wall_time;
+  }
+
+  void
+  ImpactSequence::end_stage(const ExplicitSolver &solver, const std::string &reason, const double wall_time)
+  {
+    if (phase == Phase::impact) // still on the plate: lifted now
+      lift_weight(solver);
+    settling.set_coefficient(0.0);
+    open.end_time   = solver.time();
+    open.end_step   = solver.n_steps();
+    open.end_reason = reason;
+    open.residual_midspan_displacement = -midspan_displacement();
+    open.broken_joints = 0;
+    for (const auto &g : model.fracture_groups)
+      open.broken_joints += g.broken.size();
+    open.yielded_bars = 0;
+    if (model.rebar)
+      {
+        // yielded where the steel yields: in the elements, and at the cracks it crosses
+        for (unsigned int e = 0; e < model.rebar->elements.n; ++e)
+          open.yielded_bars += model.rebar->element_state(e) >= 1.0;
+        open.yielded_bars += model.rebar->n_yielded_joints();
+      }
+    open.settling_energy = settling.removed_energy() - settling_at_start;
+    open.wall_time       = wall_time - wall_at_start;
+    finished.push_back(open);
+    just_ended = true;
+  }
+
+  bool
+  ImpactSequence::after_step(const ExplicitSolver &solver, const energy::EnergyLedger *ledger,
+                             const double wall_time)
+  {
+    just_ended = false;
+    if (done)
+      return true;
+    const double t = solver.time();
+    // samples of this step: the forces were those of x(n), the probe is at x(n + 1)
+    if (const double down = -midspan_displacement(); down > open.peak_midspan_displacement)
+      open.peak_midspan_displacement = down, open.time_of_peak = t - open.start_time;
+    double impact_force = 0.0;
+    if (contact)
+      {
+        double fx, fy;
+        contact->force_between(input.drop_weight, input.plate, fx, fy);
+        impact_force = -fy;
+        for (const unsigned int support : support_bodies)
+          {
+            double reaction = 0.0;
+            for (unsigned int b = 0; b < scene.bodies.size(); ++b)
+              if (b != support)
+                {
+                  contact->force_between(b, support, fx, fy);
+                  reaction -= fy;
+                }
+            open.peak_support_reaction = std::max(open.peak_support_reaction, reaction);
+          }
+      }
+    open.peak_impact_force = std::max(open.peak_impact_force, impact_force);
+
+    const ImpactStageInput &in = input.stages[stage];
+    if (phase == Phase::impact)
+      {
+        struck = struck || impact_force > 0.0;
+        double momentum = 0.0;
+        for (const unsigned int i : weight_nodes)
+          momentum += model.state.mass[i] * model.state.vy[i];
+        // rebounded: off the plate and rising
+        if (struck && impact_force == 0.0 && momentum > 0.0)
+          lift_weight(solver);
+      }
+    else if (ledger && in.ends_at_rest())
+      {
+        const bool calm = ledger->kinetic < in.rest_kinetic_energy &&
+                          std::abs(midspan_velocity()) < in.rest_midspan_velocity;
+        if (!calm)
+          rest_since = -1.0;
+        else if (rest_since < 0.0)
+          rest_since = t;
+        if (calm && t - rest_since >= in.rest_time - 0.5 * dt)
+          end_stage(solver, "at rest", wall_time);
+      }
+    if (!just_ended && in.maximum_duration > 0.0 && t - open.start_time >= in.maximum_duration - 0.5 * dt)
+      end_stage(solver, "maximum duration", wall_time);
+    if (just_ended)
+      {
+        if (stage + 1 == input.stages.size())
+          {
+            done = true;
+            return true;
+          }
+        ++stage;
+        const double before = weight_energy_terms(solver);
+        place_weight(stage, false);
+        weight_handling += weight_energy_terms(solver) - before;
+        start_stage(&solver, wall_time);
+      }
+    return false;
+  }
+
+  void
+  ImpactSequence::close_open_stage(const ExplicitSolver *solver, const std::string &reason,
+                                   const double wall_time)
+  {
+    if (done)
+      return;
+    if (solver)
+      {
+        phase = Phase::settling; // a stopped run's weight stays where it is
+        end_stage(*solver, reason, wall_time);
+      }
+    else
+      {
+        open.end_reason = reason;
+        finished.push_back(open);
+      }
+    done = true;
+  }
+
+  std::string
+  ImpactSequence::report(const StageResult &r, const unsigned int k) const
+  {
+    char buffer[512];
+    std::snprintf(buffer, sizeof buffer,
+                  "  impact %u (%.0f kg) ended at t = %.4g s (%s): peak midspan deflection %.2f mm "
+                  "at %.2f ms, residual %.2f mm, impact force %.0f kN, support reaction %.0f kN, "
+                  "%u broken joints, %u yielded bar elements and joints, residual %.2e, settling %.1f J",
+                  k + 1, r.drop_mass, r.end_time, r.end_reason.c_str(), 1e3 * r.peak_midspan_displacement,
+                  1e3 * r.time_of_peak, 1e3 * r.residual_midspan_displacement, 1e-3 * r.peak_impact_force,
+                  1e-3 * r.peak_support_reaction, r.broken_joints, r.yielded_bars, r.energy_residual,
+                  r.settling_energy);
+    return buffer;
+  }
+} // namespace rc_fdem::app
