@@ -112,8 +112,8 @@ COMMON_HEADER = """# What the Toronto a-series scenes (parameters/ss1a.prm, ss2a
 # impact sequence of the test (Saatci & Vecchio 2009): 211 kg, then 600 kg twice, each at
 # 8.0 m/s on the beam the earlier impacts left. Each stage ends once the beam is at rest
 # (kinetic energy below 1 J and midspan speed below 1 mm/s for 2 ms, after the rebounded
-# weight was lifted away; settling damping 300 1/s, about the beam's first circular
-# frequency) or after 60 ms. The 600 kg weight keeps the 300 x 200 mm block and its mesh
+# weight was lifted away; settling damping 200 1/s: a damping ratio of about 0.2 in the
+# first mode, near 80 Hz uncracked) or after 60 ms. The 600 kg weight keeps the 300 x 200 mm block and its mesh
 # (denser; a taller block would need another mesh). Included by the specimen files; written
 # by benchmarks/saatci_impact/make_scene.py --shipped. doc/impact_sequences.md.
 """
@@ -137,7 +137,7 @@ IMPACT_SECTION = """subsection Impact {k}
   set Rest kinetic energy   = 1
   set Rest midspan velocity = 0.001
   set Rest time             = 0.002
-  set Settling damping      = 300
+  set Settling damping      = 200
 end"""
 
 if args.shipped:
