@@ -24,13 +24,13 @@ namespace
   const std::filesystem::path scenes = std::filesystem::absolute(
     std::filesystem::path(__FILE__).parent_path().parent_path() / "scenes" / "impact_sequence");
 
-  // Runs `scene` into a fresh folder of the test's working directory on 2 threads.
+  // Runs `scene` into a fresh folder of the test's working directory.
   app::RunSummary
-  run(app::Scene scene, const std::string &name)
+  run(app::Scene scene, const std::string &name, const unsigned int threads = 2)
   {
     scene.output.directory = (std::filesystem::current_path() / "impact_sequence_test_out" / name).string();
     std::filesystem::remove_all(scene.output.directory);
-    app::Simulation simulation(scene, 2);
+    app::Simulation simulation(scene, threads);
     simulation.set_progress_interval(1e9);
     return simulation.run();
   }
@@ -164,6 +164,42 @@ TEST(ImpactSequence, SettlingGivesTheResidualDeflectionOfALongFreeRun)
             << 1e3 * b.residual_midspan_displacement << " mm at " << 1e3 * b.end_time << " ms\n";
   EXPECT_GT(a.residual_midspan_displacement, 0.02 * a.peak_midspan_displacement);
   EXPECT_NEAR(a.residual_midspan_displacement, free_mean, 0.1 * free_mean + 1e-5);
+}
+
+// The sequence adds nothing that depends on the thread count (the contact pass of this
+// scene evaluates its pairs on 2 threads): two short stages on 1 and 2 threads write the
+// same history.csv, byte for byte, and the same stage figures.
+TEST(ImpactSequence, SameResultsOnOneAndTwoThreads)
+{
+  app::Scene scene = app::read_scene((scenes / "scene.prm").string());
+  scene.impacts.stages.resize(2);
+  for (auto &stage : scene.impacts.stages)
+    stage.maximum_duration = 0.008;
+  const auto one = run(scene, "threads_1", 1).stages;
+  const auto two = run(scene, "threads_2", 2).stages;
+  ASSERT_EQ(one.size(), 2u);
+  ASSERT_EQ(two.size(), 2u);
+  for (unsigned int k = 0; k < 2; ++k)
+    {
+      EXPECT_EQ(one[k].end_reason, "maximum duration");
+      EXPECT_EQ(one[k].end_step, two[k].end_step);
+      EXPECT_EQ(one[k].weight_lifted_at, two[k].weight_lifted_at);
+      EXPECT_EQ(one[k].peak_midspan_displacement, two[k].peak_midspan_displacement);
+      EXPECT_EQ(one[k].residual_midspan_displacement, two[k].residual_midspan_displacement);
+      EXPECT_EQ(one[k].peak_impact_force, two[k].peak_impact_force);
+      EXPECT_EQ(one[k].peak_support_reaction, two[k].peak_support_reaction);
+      EXPECT_EQ(one[k].broken_joints, two[k].broken_joints);
+      EXPECT_EQ(one[k].settling_energy, two[k].settling_energy);
+    }
+  auto text = [](const std::string &run_name) {
+    std::ifstream      in(std::filesystem::current_path() / "impact_sequence_test_out" / run_name / "history.csv");
+    std::ostringstream all;
+    all << in.rdbuf();
+    return all.str();
+  };
+  const std::string a = text("threads_1");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == text("threads_2")) << "history.csv differs between 1 and 2 threads";
 }
 
 // deal.II 9.4 reads 'include <file>' lines itself, but opens the file relative to the
