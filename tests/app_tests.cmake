@@ -285,3 +285,20 @@ rc_app_test(sequence.three_impacts sequence run_regression.cmake
             -DTHREADS=2 -DRELATIVE_TOLERANCE=1e-6 -DABSOLUTE_TOLERANCE=1e-12)
 set_tests_properties(app.sequence.three_impacts PROPERTIES
                      PROCESSORS 2 SKIP_REGULAR_EXPRESSION "SKIPPED: numdiff")
+
+# ------------------------------------------------------------------ restart
+# Checkpoint and restart (tests/scripts/check_restart.cmake, doc/checkpoint_restart.md):
+# a run stopped at a checkpoint (the test hook, SIGTERM, SIGKILL) and restarted must give
+# the uninterrupted run's outputs byte for byte; damaged checkpoints are refused (exit 1).
+rc_app_test(restart.stop restart check_restart.cmake -DSCENE_DIR=${RC_APP_SCENES}/restart
+            -DMODE=stop "-DTHREADS=1|2" -DSTOP_AFTER=1500)
+rc_app_test(restart.sigterm restart check_restart.cmake -DSCENE_DIR=${RC_APP_SCENES}/restart
+            -DMODE=sigterm)
+rc_app_test(restart.sigkill restart check_restart.cmake -DSCENE_DIR=${RC_APP_SCENES}/restart
+            -DMODE=sigkill)
+set_tests_properties(app.restart.stop app.restart.sigterm PROPERTIES PROCESSORS 2)
+foreach(case truncated not_hdf5 not_ours format_version other_scene other_mesh)
+  rc_app_test(restart.corrupt.${case} restart check_restart.cmake
+              -DSCENE_DIR=${RC_APP_SCENES}/restart -DMODE=corrupt -DCASE=${case}
+              -DTAMPER=$<TARGET_FILE:checkpoint_tamper>)
+endforeach()

@@ -2,9 +2,11 @@
 
 #include <rc_fdem/app/impact_sequence.h>
 #include <rc_fdem/app/model.h>
+#include <rc_fdem/app/run_checkpoint.h>
 #include <rc_fdem/app/scene.h>
 #include <rc_fdem/output/output_directory.h>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -36,6 +38,9 @@ namespace rc_fdem::app
     double        fracture_dissipation = 0.0;
     // scenes with impacts only: one per impact (written to summary.json only then)
     std::vector<StageResult> stages;
+    // a graceful stop (SIGINT, SIGTERM): the run wrote its checkpoint and stopped early
+    bool          interrupted = false;
+    std::string   output_folder, checkpoint_file; // where the run's files and checkpoint are
   };
 
   /**
@@ -70,6 +75,21 @@ namespace rc_fdem::app
     }
 
     /**
+     * Continue from a checkpoint instead of the scene's initial state (--restart).
+     * Checks the checkpoint against the scene and mesh and that the outputs written
+     * before it are still beside it; throws InputError, writing nothing.
+     */
+    void
+    restart_from(const std::string &checkpoint_file);
+
+    /** Test hook (--stop-after-steps): raise the stop flag on the first history step from step n. */
+    void
+    set_stop_after_steps(const unsigned long n)
+    {
+      stop_after_steps = n;
+    }
+
+    /**
      * Runs to the end time; throws RunError (with the folder holding the failed run's
      * files), leaving earlier output intact, or InputError if another run holds the
      * output folder's lock.
@@ -84,5 +104,8 @@ namespace rc_fdem::app
     Model                   the_model;
     double                  dt;
     double                  progress_interval = 5.0;
+    std::unique_ptr<Checkpoint> restart;              // none: start from the scene
+    bool                        restart_in_staging = false; // checkpoint of a killed run
+    unsigned long               stop_after_steps   = 0;     // 0: no test stop
   };
 } // namespace rc_fdem::app
