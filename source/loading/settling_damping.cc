@@ -1,3 +1,4 @@
+#include <rc_fdem/checkpoint/checkpoint_file.h>
 #include <rc_fdem/loading/settling_damping.h>
 
 namespace rc_fdem::loading
@@ -38,5 +39,27 @@ namespace rc_fdem::loading
         loads.fy[i] += last_fy[i];
       }
     pending = true;
+  }
+
+  void
+  SettlingDamping::save(checkpoint::CheckpointWriter &file, const std::string &prefix) const
+  {
+    checkpoint::Scope out(file, prefix);
+    out.write("alpha", alpha);
+    out.write("pending", static_cast<unsigned int>(pending));
+    out.write("last_fx", last_fx);
+    out.write("last_fy", last_fy);
+    out.write("removed", removed);
+  }
+
+  void
+  SettlingDamping::load(const checkpoint::CheckpointReader &file, const std::string &prefix)
+  {
+    const checkpoint::Scope in(file, prefix);
+    alpha   = in.read_value<double>("alpha");
+    pending = in.read_value<unsigned int>("pending") != 0;
+    in.read_sized("last_fx", last_fx, last_fx.size());
+    in.read_sized("last_fy", last_fy, last_fy.size());
+    removed = in.read_value<double>("removed");
   }
 } // namespace rc_fdem::loading

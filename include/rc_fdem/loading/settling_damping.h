@@ -50,6 +50,11 @@ namespace rc_fdem::loading
     history_values(std::vector<double> &) const override
     {}
 
+    void
+    save(checkpoint::CheckpointWriter &file, const std::string &prefix) const override;
+    void
+    load(const checkpoint::CheckpointReader &file, const std::string &prefix) override;
+
     /** Work the damping removed up to x(n) of the last call, J (positive). */
     double
     removed_energy() const
