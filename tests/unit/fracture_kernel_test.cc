@@ -86,6 +86,20 @@ namespace
               0.5 * (p[0].shear_traction + p[1].shear_traction)};
     }
 
+    /** Turns triangle B rigidly by `angle` about (px, py) from its reference place; one pass. */
+    void
+    turn_b(const double px, const double py, const double angle)
+    {
+      const double c = std::cos(angle), s = std::sin(angle);
+      for (const unsigned int i : side_b)
+        {
+          const double dx = x0[i] - px, dy = y0[i] - py;
+          model.state.x[i] = px + c * dx - s * dy;
+          model.state.y[i] = py + s * dx + c * dy;
+        }
+      group->pass(0, group->joints.n_joints, *group, model.state, model.slots, 1e-7);
+    }
+
     /** Total force on side A from its two slots. */
     std::pair<double, double>
     force_on_a() const
@@ -566,16 +580,7 @@ TEST(FractureKernel, BrokenJointTurnedAboutItsEndMeasuresInFaceAFrame)
   const double       L  = std::hypot(j.x0[J.node_a1[0]] - j.x0[J.node_a0[0]],
                                      j.y0[J.node_a1[0]] - j.y0[J.node_a0[0]]);
   // turn triangle B rigidly about its first joint end
-  const auto turn_b = [&](const double angle) {
-    const double c = std::cos(angle), s = std::sin(angle);
-    for (const unsigned int i : j.side_b)
-      {
-        const double dx = j.x0[i] - px, dy = j.y0[i] - py;
-        j.model.state.x[i] = px + c * dx - s * dy;
-        j.model.state.y[i] = py + s * dx + c * dy;
-      }
-    j.group->pass(0, J.n_joints, *j.group, j.model.state, j.model.slots, 1e-7);
-  };
+  const auto turn_b = [&](const double angle) { j.turn_b(px, py, angle); };
   turn_b(1e-3);
   const double sign = j.group->points[1].opening < 0.0 ? 1.0 : -1.0; // the sense that closes
   // 5 degrees: the far Gauss point (1 - w1 of the way along) is pressed in by that much
@@ -682,16 +687,7 @@ TEST(FractureKernel, HingedJointBreaksOnceItsFacesTurnApart)
   const double       ax = j.x0[J.node_a0[0]], ay = j.y0[J.node_a0[0]];
   const double       L  = std::hypot(j.x0[J.node_a1[0]] - ax, j.y0[J.node_a1[0]] - ay);
   const double       px = ax + t0 * L * j.tx, py = ay + t0 * L * j.ty; // the hinge
-  const auto turn_b = [&](const double angle) {
-    const double c = std::cos(angle), s = std::sin(angle);
-    for (const unsigned int i : j.side_b)
-      {
-        const double dx = j.x0[i] - px, dy = j.y0[i] - py;
-        j.model.state.x[i] = px + c * dx - s * dy;
-        j.model.state.y[i] = py + s * dx + c * dy;
-      }
-    j.group->pass(0, J.n_joints, *j.group, j.model.state, j.model.slots, 1e-7);
-  };
+  const auto turn_b = [&](const double angle) { j.turn_b(px, py, angle); };
   // the sense in which the second end opens and the first sinks into A
   turn_b(1e-4);
   const double sense = j.group->points[1].opening > 0.0 ? 1.0 : -1.0;
