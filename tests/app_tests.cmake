@@ -144,6 +144,12 @@ set_tests_properties(app.io.interlock_without_aggregate_size PROPERTIES LABELS "
 rc_app_refused(io.bar_outside io 1 bar_outside.prm ""
                [[entry 'Bar main/Start point, End point': rebar 'main' leaves the concrete at \(0\.2, 0\.03\)]])
 set_tests_properties(app.io.bar_outside PROPERTIES LABELS "io;rebar")
+rc_app_refused(io.bar_copies_coincide io 1 bar_copies_coincide.prm ""
+               [[entry 'Bar main/Copy offset': the 3 copies of the line are 0 m apart, less than the bar diameter 0\.012 m]])
+set_tests_properties(app.io.bar_copies_coincide PROPERTIES LABELS "io;rebar")
+rc_app_refused(io.bar_probe_far io 1 bar_probe_far.prm ""
+               [[entry 'Bar main/Strain probe': the point \(0\.1, 0\.08\) is 0\.05[0-9]* m from the nearest element of the bar]])
+set_tests_properties(app.io.bar_probe_far PROPERTIES LABELS "io;rebar")
 
 # Values no scene can mean, and malformed expressions and meshes: exit 1 naming the
 # entry, no stack trace (expect_failure.cmake: exactly one line on stderr).

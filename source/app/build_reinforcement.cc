@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <map>
 #include <stdexcept>
 
@@ -93,6 +94,7 @@ namespace rc_fdem::app
         };
 
         double best_element = std::numeric_limits<double>::infinity();
+        double longest_element = 0.0; // of the bar line: how far a probe may be from it
         double best_joint   = std::numeric_limits<double>::infinity();
         rebar::BarStrainProbe probe{"bar_" + bar.name, 0, -1};
         for (unsigned int copy = 0; copy < bar.copies; ++copy)
@@ -121,6 +123,7 @@ namespace rc_fdem::app
                     E.weight_change[a].push_back(el.weights_end[a] - el.weights_begin[a]);
                   }
                 E.length.push_back(el.length);
+                longest_element = std::max(longest_element, el.length);
                 E.area.push_back(bar.total_area());
                 E.steel_law.push_back(bar.steel);
                 E.bar.push_back(line);
@@ -189,7 +192,20 @@ namespace rc_fdem::app
               }
           }
         if (bar.probe)
-          pass->probes.push_back(probe);
+          {
+            // The probe snaps to the nearest element's middle: one on the bar is at most
+            // half an element from it. Farther than an element it is not on the bar.
+            if (best_element > longest_element)
+              {
+                std::ostringstream problem;
+                problem << "the point (" << bar.probe_x << ", " << bar.probe_y << ") is "
+                        << best_element << " m from the nearest element of the bar, more than "
+                        << "its longest element (" << longest_element
+                        << " m): a strain probe must lie on the bar";
+                throw InputError(scene.file, section + "/Strain probe", problem.str());
+              }
+            pass->probes.push_back(probe);
+          }
       }
     pass->initialise_state();
     if (extra_stiffness.empty())

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace rc_fdem::app
 {
@@ -192,6 +193,16 @@ namespace rc_fdem::app
           throw InputError(file, section + "/End point", "the bar has zero length (end = start)");
         if (b.diameter <= 0.0)
           throw InputError(file, section + "/Bar diameter", "must be positive");
+        // copies closer than a bar diameter lie in one another (a forgotten offset puts
+        // them all on the first)
+        if (const double shift = std::hypot(b.offset_x, b.offset_y); b.copies > 1 && shift < b.diameter)
+          {
+            std::ostringstream problem;
+            problem << "the " << b.copies << " copies of the line are " << shift
+                    << " m apart, less than the bar diameter " << b.diameter
+                    << " m: they lie on one another (give the spacing, e.g. '0.3, 0')";
+            throw InputError(file, section + "/Copy offset", problem.str());
+          }
         if (b.bar_area == 0.0)
           b.bar_area = 0.25 * M_PI * b.diameter * b.diameter;
         if (b.curvature_length == 0.0 && b.foundation_coefficient <= 0.0)
