@@ -150,6 +150,8 @@ set_tests_properties(app.io.bar_copies_coincide PROPERTIES LABELS "io;rebar")
 rc_app_refused(io.bar_probe_far io 1 bar_probe_far.prm ""
                [[entry 'Bar main/Strain probe': the point \(0\.1, 0\.08\) is 0\.05[0-9]* m from the nearest element of the bar]])
 set_tests_properties(app.io.bar_probe_far PROPERTIES LABELS "io;rebar")
+rc_app_refused(io.vtu_every_step io 1 vtu_every_step.prm ""
+               [[entry 'Output/VTU interval': a VTU output every 1e-12 s .* writes [0-9]+ sets of files, more than 100000]])
 
 # Values no scene can mean, and malformed expressions and meshes: exit 1 naming the
 # entry, no stack trace (expect_failure.cmake: exactly one line on stderr).

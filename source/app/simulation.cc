@@ -29,6 +29,9 @@ namespace rc_fdem::app
     // More steps than any run can make in reasonable time (1e9 steps of a 10 000-triangle
     // scene are about a week on one core).
     constexpr double max_steps = 1e9;
+    // More VTU outputs than anyone opens in ParaView (each set is a file per triangle,
+    // joint and bar series: a VTU every step of a long run fills the disk).
+    constexpr double max_vtu_outputs = 1e5;
 
     std::string
     seconds(const double value)
@@ -219,6 +222,18 @@ namespace rc_fdem::app
                 << " (check the material constants, which set dt_critical)";
         throw InputError(scene.file, "Time/End time", problem.str());
       }
+    // as the run counts them: every round(interval / dt) steps, at least every step
+    if (scene.output.vtu_interval > 0.0)
+      if (const double n_vtu = scene.time.end_time / (std::max(1.0, std::round(scene.output.vtu_interval / dt)) * dt);
+          n_vtu > max_vtu_outputs)
+        {
+          std::ostringstream problem;
+          problem << "a VTU output every " << seconds(scene.output.vtu_interval) << " (at dt = "
+                  << seconds(dt) << ") to t = " << seconds(scene.time.end_time) << " writes "
+                  << n_vtu << " sets of files, more than " << max_vtu_outputs
+                  << " (a unit slip? 1e-3 s is one every millisecond)";
+          throw InputError(scene.file, "Output/VTU interval", problem.str());
+        }
   }
 
   void
