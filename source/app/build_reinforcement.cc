@@ -112,6 +112,27 @@ namespace rc_fdem::app
               {
                 throw InputError(scene.file, section + "/Start point, End point", e.what());
               }
+            // The bar's two sides (the axis shifted by the radius) must be in the concrete
+            // too: a bar on a face, or with less cover than its radius, would be half outside.
+            {
+              const double length = std::hypot(end.x - start.x, end.y - start.y);
+              const double r = 0.5 * bar.diameter;
+              const double nx = -(end.y - start.y) / length * r, ny = (end.x - start.x) / length * r;
+              for (const double side : {-1.0, 1.0})
+                try
+                  {
+                    embedder.embed(name, {start.x + side * nx, start.y + side * ny},
+                                   {end.x + side * nx, end.y + side * ny});
+                  }
+                catch (const std::invalid_argument &)
+                  {
+                    std::ostringstream problem;
+                    problem << "rebar '" << name << "' lies on a face of the concrete or has less "
+                            << "cover than its radius (" << r << " m): its side "
+                            << (side < 0 ? "right" : "left") << " of the axis leaves the concrete";
+                    throw InputError(scene.file, section + "/Start point, End point", problem.str());
+                  }
+            }
             const unsigned int first = E.n;
             for (const auto &el : embedded.elements)
               {
