@@ -40,8 +40,9 @@ namespace rc_fdem::mesh
                       "square cell split into two triangles) or a Gmsh .msh file.");
     prm.declare_entry("Lower left corner", "0, 0", point_pattern,
                       "Rectangle: lower left corner x, y [m].");
-    prm.declare_entry("Upper right corner", "1, 1", point_pattern,
-                      "Rectangle: upper right corner x, y [m].");
+    // no default: a forgotten corner must not make a 1 x 1 m body
+    prm.declare_entry("Upper right corner", "", dealii::Patterns::Anything(),
+                      "Rectangle: upper right corner x, y [m] (required).");
     prm.declare_entry("Element size", "0.1", dealii::Patterns::Double(0.0),
                       "Rectangle: target side of the square cells that are split into "
                       "two triangles [m]; the count per direction is rounded up.");
@@ -60,12 +61,19 @@ namespace rc_fdem::mesh
   {
     kind         = prm.get("Mesh") == "gmsh" ? Kind::gmsh : Kind::rectangle;
     lower_left   = parse_point(prm.get("Lower left corner"));
-    upper_right  = parse_point(prm.get("Upper right corner"));
+    const std::string upper_right_text = prm.get("Upper right corner");
     element_size = prm.get_double("Element size");
     offset       = parse_point(prm.get("Offset"));
     file         = prm.get("Mesh file");
     if (kind == Kind::rectangle)
       {
+        if (upper_right_text.find_first_not_of(" \t") == std::string::npos)
+          throw InputError(scene_file, section + "/Upper right corner",
+                           "missing: a rectangle body needs its upper right corner 'x, y'");
+        if (!point_pattern.match(upper_right_text))
+          throw InputError(scene_file, section + "/Upper right corner",
+                           "'" + upper_right_text + "' is not a point 'x, y'");
+        upper_right = parse_point(upper_right_text);
         if (!(upper_right[0] > lower_left[0] && upper_right[1] > lower_left[1]))
           throw InputError(scene_file, section + "/Upper right corner",
                            "must lie above and to the right of the lower left corner");
