@@ -146,6 +146,9 @@ rc_app_refused(io.bar_outside io 1 bar_outside.prm ""
 set_tests_properties(app.io.bar_outside PROPERTIES LABELS "io;rebar")
 rc_app_refused(io.missing_upper_right_corner io 1 missing_upper_right_corner.prm ""
                [[entry 'Body block/Upper right corner': missing: a rectangle body needs its upper right corner]])
+rc_app_refused(io.bar_in_plate io 1 bar_in_plate.prm ""
+               [[entry 'Bar main/Start point, End point': rebar 'main' runs through body 'plate', which is not a deformable body]])
+set_tests_properties(app.io.bar_in_plate PROPERTIES LABELS "io;rebar")
 rc_app_refused(io.bar_on_face io 1 bar_on_face.prm ""
                [[entry 'Bar main/Start point, End point': rebar 'main' lies on a face of the concrete or has less cover than its radius \(0\.006 m\)]])
 set_tests_properties(app.io.bar_on_face PROPERTIES LABELS "io;rebar")

@@ -112,6 +112,15 @@ namespace rc_fdem::app
               {
                 throw InputError(scene.file, section + "/Start point, End point", e.what());
               }
+            // A bar is reinforcement of a deformable body (the concrete), not of the plate,
+            // the drop-weight or a support that it may run into.
+            for (const auto &el : embedded.elements)
+              if (const auto &host = scene.bodies[mesh.triangle_body[el.triangle]];
+                  host.role != BodyRole::deformable)
+                throw InputError(scene.file, section + "/Start point, End point",
+                                 "rebar '" + name + "' runs through body '" + host.name +
+                                   "', which is not a deformable body (a plate, drop-weight, "
+                                   "support or hold-down): bars reinforce the concrete only");
             // The bar's two sides (the axis shifted by the radius) must be in the concrete
             // too: a bar on a face, or with less cover than its radius, would be half outside.
             {
