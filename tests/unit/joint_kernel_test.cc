@@ -21,7 +21,7 @@ namespace
       "subsection Model\n set Thickness = 0.5\nend\n"
       "subsection Material m\n set Young's modulus = 1e9\n set Joint normal penalty = 4e10\n"
       " set Joint tangential penalty = 1e10\nend\n"
-      "subsection Body b\n set Material = m\n set Element size = 1\nend\n",
+      "subsection Body b\n set Material = m\n set Upper right corner = 1, 1\n set Element size = 1\nend\n",
       "joint");
   }
 

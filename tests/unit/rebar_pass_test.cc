@@ -71,7 +71,7 @@ TEST(RebarInput, SceneWithoutBarsBuildsNoPass)
 {
   auto m = test_support::model_from_text(
     "set Name = plain\nset Materials = c\nset Bodies = block\nsubsection Body block\n"
-    " set Material = c\nend\n",
+     " set Material = c\n set Upper right corner = 1, 1\nend\n",
     "no_bars");
   EXPECT_TRUE(m.force_passes.empty());
   EXPECT_EQ(m.rebar, nullptr);
@@ -153,7 +153,7 @@ namespace
 TEST(RebarPass, NodalForcesAreTheExactGradientAndConserveMomentum)
 {
   const std::string sections =
-    bar_section("slant", " set Start point = 0.013, 0.011\n set End point = 0.387, 0.093\n");
+    bar_section("slant", " set Start point = 0.013, 0.011\n set End point = 0.387, 0.089\n");
   auto m = test_support::model_from_text(block_scene("slant", sections), "gradient");
   ASSERT_NE(m.rebar, nullptr);
   std::mt19937 random(5);
