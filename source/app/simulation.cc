@@ -288,6 +288,15 @@ namespace rc_fdem::app
         c.damaged += g.n_damaged(), c.broken += g.broken.size();
       return c;
     };
+    // the fracture figures of summary.json, and breaks.csv (a finished or interrupted run)
+    auto record_fracture = [&]() {
+      if (!with_fracture)
+        return;
+      const auto c = joint_counts();
+      summary.n_damaged_joints = c.damaged, summary.n_broken_joints = c.broken;
+      summary.fracture_dissipation = ledger.fracture;
+      write_breaks(folder.path() + "/breaks.csv", m);
+    };
     const auto start = std::chrono::steady_clock::now();
     auto wall_seconds = [&]() {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -559,13 +568,7 @@ namespace rc_fdem::app
               save_checkpoint(speed_bound);
             summary.wall_time =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            if (with_fracture)
-              {
-                const auto c = joint_counts();
-                summary.n_damaged_joints = c.damaged, summary.n_broken_joints = c.broken;
-                summary.fracture_dissipation = ledger.fracture;
-                write_breaks(folder.path() + "/breaks.csv", m);
-              }
+            record_fracture();
             write_summary(folder.path() + "/summary.json", scene, summary, with_fracture);
             // like a failed run, into '<dir>.failed': '<dir>' keeps the last finished result
             summary.output_folder   = folder.abandon();
@@ -590,13 +593,7 @@ namespace rc_fdem::app
             sequence->close_open_stage(&solver, "end time", wall_in_steps);
             summary.stages = sequence->results();
           }
-        if (with_fracture)
-          {
-            const auto c = joint_counts();
-            summary.n_damaged_joints = c.damaged, summary.n_broken_joints = c.broken;
-            summary.fracture_dissipation = ledger.fracture;
-            write_breaks(folder.path() + "/breaks.csv", m);
-          }
+        record_fracture();
         write_summary(folder.path() + "/summary.json", scene, summary, with_fracture);
         std::ostringstream tail;
         tail << "  energy: kinetic " << ledger.kinetic << " J, strain " << ledger.strain

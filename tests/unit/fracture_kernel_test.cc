@@ -508,6 +508,22 @@ namespace
         }
   }
 
+  /**
+   * A general pose of a broken joint: B moved by (n_0 n + 0.2 L t) at its first end and
+   * (n_1 n + 0.2 L t) at its second (pressed in or opened, and slid), A's second end moved
+   * by n_a n (face A turned).
+   */
+  void
+  pose_slid_and_turned(OneJoint &j, const double n_0, const double n_1, const double n_a)
+  {
+    const auto  &J = j.group->joints;
+    auto        &s = j.model.state;
+    const double L = std::hypot(j.x0[J.node_a1[0]] - j.x0[J.node_a0[0]], j.y0[J.node_a1[0]] - j.y0[J.node_a0[0]]);
+    s.x[J.node_b0[0]] += n_0 * j.nx + 0.2 * L * j.tx, s.y[J.node_b0[0]] += n_0 * j.ny + 0.2 * L * j.ty;
+    s.x[J.node_b1[0]] += n_1 * j.nx + 0.2 * L * j.tx, s.y[J.node_b1[0]] += n_1 * j.ny + 0.2 * L * j.ty;
+    s.x[J.node_a1[0]] += n_a * j.nx, s.y[J.node_a1[0]] += n_a * j.ny;
+  }
+
   /** Breaks the joint in sliding under a slight compression. */
   void
   break_in_compressed_sliding(OneJoint &j)
@@ -554,12 +570,7 @@ TEST(FractureKernel, BrokenClosedJointForcesAreTheGradientOfItsEnergy)
   OneJoint j;
   break_in_compressed_sliding(j);
   // a general pose: B pressed in by different amounts at its ends and slid; A turned
-  const auto  &J = j.group->joints;
-  auto        &s = j.model.state;
-  const double L = std::hypot(j.x0[J.node_a1[0]] - j.x0[J.node_a0[0]], j.y0[J.node_a1[0]] - j.y0[J.node_a0[0]]);
-  s.x[J.node_b0[0]] += -3e-6 * j.nx + 0.2 * L * j.tx, s.y[J.node_b0[0]] += -3e-6 * j.ny + 0.2 * L * j.ty;
-  s.x[J.node_b1[0]] += -1e-6 * j.nx + 0.2 * L * j.tx, s.y[J.node_b1[0]] += -1e-6 * j.ny + 0.2 * L * j.ty;
-  s.x[J.node_a1[0]] += 2e-6 * j.nx, s.y[J.node_a1[0]] += 2e-6 * j.ny;
+  pose_slid_and_turned(j, -3e-6, -1e-6, 2e-6);
   expect_forces_are_the_energy_gradient(j, 1e-9); // against openings of micrometres
   EXPECT_TRUE(j.group->points[0].in_face_a_frame && j.group->points[1].in_face_a_frame);
 }
@@ -664,12 +675,7 @@ TEST(FractureKernel, PartlyClosedBrokenJointForcesAreTheGradientOfItsEnergy)
 {
   OneJoint j;
   break_in_compressed_sliding(j);
-  const auto  &J = j.group->joints;
-  auto        &s = j.model.state;
-  const double L = std::hypot(j.x0[J.node_a1[0]] - j.x0[J.node_a0[0]], j.y0[J.node_a1[0]] - j.y0[J.node_a0[0]]);
-  s.x[J.node_b0[0]] += -3e-6 * j.nx + 0.2 * L * j.tx, s.y[J.node_b0[0]] += -3e-6 * j.ny + 0.2 * L * j.ty;
-  s.x[J.node_b1[0]] += 5e-6 * j.nx + 0.2 * L * j.tx, s.y[J.node_b1[0]] += 5e-6 * j.ny + 0.2 * L * j.ty;
-  s.x[J.node_a1[0]] += 1e-6 * j.nx, s.y[J.node_a1[0]] += 1e-6 * j.ny;
+  pose_slid_and_turned(j, -3e-6, 5e-6, 1e-6); // the first end pressed in, the second open
   expect_forces_are_the_energy_gradient(j, 1e-10);
   EXPECT_LT(j.group->points[0].opening * j.group->points[1].opening, 0.0); // part-closed
 }
