@@ -329,3 +329,15 @@ foreach(case truncated not_hdf5 not_ours format_version other_scene other_mesh)
               -DSCENE_DIR=${RC_APP_SCENES}/restart -DMODE=corrupt -DCASE=${case}
               -DTAMPER=$<TARGET_FILE:checkpoint_tamper>)
 endforeach()
+
+# ------------------------------------------------------------------ performance: what each effect cost
+# summary.json's "effects" list every effect the scene switched on, and add up to the
+# wall time within 5 %; an effect the scene does not ask for is not listed (not run).
+rc_app_test(performance.effect_costs performance check_effect_costs.cmake
+            -DSCENE_DIR=${RC_APP_SCENES}/rebar_determinism
+            "-DEXPECTED=set-up|triangles (elastic, viscous damping)|fracture of concrete (tension and shear, rate effect)|bars|contact|aggregate interlock|threads waiting|energy ledger|output")
+rc_app_test(performance.effect_costs_elastic performance check_effect_costs.cmake
+            -DSCENE_DIR=${RC_APP_SCENES}/cantilever
+            "-DEXPECTED=set-up|triangles (elastic|elastic bond joints|energy ledger|output"
+            "-DABSENT=fracture|bars|contact|aggregate|settling")
+set_tests_properties(app.performance.effect_costs PROPERTIES PROCESSORS 2)

@@ -80,8 +80,10 @@ namespace rc_fdem::app
       prm.declare_entry("Time step", "0", Patterns::Double(0.0),
                         "Time step [s]. 0: 'Safety factor' x dt_critical. A value above "
                         "dt_critical is refused.");
-      prm.declare_entry("Safety factor", "0.5", Patterns::Double(0.0, 1.0),
-                        "Automatic time step as a fraction of dt_critical [-].");
+      prm.declare_entry("Safety factor", "0.5", Patterns::Double(0.0, 4.0),
+                        "Automatic time step as a fraction of dt_critical [-]. Above 1 the "
+                        "step is past the proven stability bound (the run warns): for "
+                        "finding where a scene really goes unstable (doc/performance.md).");
       prm.declare_entry("Energy residual bound", "0.01", Patterns::Double(0.0),
                         "The run stops with an error when |energy residual| exceeds this "
                         "fraction of the largest energy seen in the run [-].");

@@ -157,6 +157,29 @@ namespace rc_fdem::app
       return out + "\n  ]";
     }
 
+    // What each effect cost: name, wall time, share of the run's wall time, per step.
+    std::string
+    effect_keys(const RunSummary &s)
+    {
+      const auto &names = s.effect_costs.names();
+      if (names.empty())
+        return {};
+      std::string out = ",\n  \"effects\": [";
+      char        buffer[512];
+      for (std::size_t i = 0; i < names.size(); ++i)
+        {
+          const double seconds = s.effect_costs.seconds()[i];
+          std::snprintf(buffer, sizeof buffer,
+                        "%s\n    {\"name\": \"%s\", \"wall_time_s\": %.6f, \"share\": %.6f, "
+                        "\"us_per_step\": %.4f}",
+                        i == 0 ? "" : ",", json_escaped(names[i]).c_str(), seconds,
+                        s.wall_time > 0.0 ? seconds / s.wall_time : 0.0,
+                        1e6 * seconds / std::max(1.0, double(s.n_steps)));
+          out += buffer;
+        }
+      return out + "\n  ]";
+    }
+
     // `reason` empty: the run finished; otherwise why it failed.
     void
     write_summary(const std::string &file, const Scene &scene, const RunSummary &s,
@@ -187,7 +210,7 @@ namespace rc_fdem::app
                     s.dt_critical, s.dt / s.dt_critical, s.n_threads, s.wall_time, rate,
                     s.max_relative_residual, s.final_relative_residual,
                     with_fracture ? fracture_keys(s).c_str() : "");
-      out << buffer << (s.stages.empty() ? "" : stage_keys(s.stages)) << "\n}\n";
+      out << buffer << (s.stages.empty() ? "" : stage_keys(s.stages)) << effect_keys(s) << "\n}\n";
     }
   } // namespace
 
@@ -358,7 +381,12 @@ namespace rc_fdem::app
                << (m.critical.limited_by_force_passes ? "contact or bars" :
                    m.critical.limited_by_joint        ? "the joint penalty" :
                                                         "the triangles")
-               << ")\n  " << n_steps << " steps to t = " << seconds(n_steps * dt)
+               << ")\n"
+               << (dt > m.critical.dt_critical ?
+                     "  warning: dt exceeds dt_critical ('Time/Safety factor' above 1): stability is "
+                     "not guaranteed; the energy residual bound stops a run that goes unstable\n" :
+                     "")
+               << "  " << n_steps << " steps to t = " << seconds(n_steps * dt)
                << "; output in " << folder.final_path() << " (now " << folder.path() << ")";
           log.print(head.str());
           if (restart)
@@ -453,6 +481,22 @@ namespace rc_fdem::app
             0UL;
         std::vector<double>   probe_values(m.probes.size());
         output::ProgressMeter progress(n_steps, dt, progress_interval);
+        // What each effect cost: set-up to here, the solver's own split of its steps,
+        // and the rest of the loop (output, checks, the impact sequence).
+        using Clock           = EffectCosts::Clock;
+        const auto loop_start = Clock::now();
+        double     solver_seconds = 0.0;
+        auto       record_costs   = [&](const Clock::time_point end) {
+          const auto between = [](const Clock::time_point a, const Clock::time_point b) {
+            return std::chrono::duration<double>(b - a).count();
+          };
+          EffectCosts costs;
+          costs.charge(costs.add("set-up (solver, first output)"), between(start, loop_start));
+          costs.append(solver.effect_costs());
+          costs.charge(costs.add("output, checks, run control"),
+                       between(loop_start, end) - solver_seconds);
+          summary.effect_costs = costs;
+        };
         try
         {
         for (unsigned long s = solver.n_steps(); s < n_steps; ++s)
@@ -463,7 +507,9 @@ namespace rc_fdem::app
                 for (unsigned int p = 0; p < m.probes.size(); ++p)
                   if (m.probes[p].quantity == output::Probe::Quantity::displacement)
                     probe_values[p] = m.probes[p].value(m.mesh, m.state, m.constraints);
+                const auto step_began = Clock::now();
                 ledger = solver.step_with_energy();
+                solver_seconds += std::chrono::duration<double>(Clock::now() - step_began).count();
                 if (sequence)
                   sequence->complete_ledger(ledger);
                 for (unsigned int p = 0; p < m.probes.size(); ++p)
@@ -510,7 +556,11 @@ namespace rc_fdem::app
                   }
               }
             else
-              solver.step();
+              {
+                const auto step_began = Clock::now();
+                solver.step();
+                solver_seconds += std::chrono::duration<double>(Clock::now() - step_began).count();
+              }
             summary.n_steps  = solver.n_steps();
             summary.end_time = solver.time();
             if (sequence)
@@ -549,6 +599,7 @@ namespace rc_fdem::app
             // The state the run failed in, for ParaView (in '<dir>.failed'), and where
             // it failed for errors of the passes (a detector's non-finite box, say),
             // which know neither the time nor the site.
+            record_costs(Clock::now());
             try
               {
                 write_vtu(solver.time());
@@ -566,8 +617,9 @@ namespace rc_fdem::app
           {
             if (checkpoint_every == 0 || (solver.n_steps() % checkpoint_every) != 0)
               save_checkpoint(speed_bound);
-            summary.wall_time =
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const auto stopped = Clock::now();
+            summary.wall_time  = std::chrono::duration<double>(stopped - start).count();
+            record_costs(stopped);
             record_fracture();
             write_summary(folder.path() + "/summary.json", scene, summary, with_fracture);
             // like a failed run, into '<dir>.failed': '<dir>' keeps the last finished result
@@ -580,8 +632,9 @@ namespace rc_fdem::app
                       "; continue with: rc_fdem --restart " + summary.checkpoint_file + " " + scene.file);
             return summary;
           }
-        const double wall_in_steps =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const auto   steps_done    = Clock::now();
+        const double wall_in_steps = std::chrono::duration<double>(steps_done - start).count();
+        record_costs(steps_done);
         write_vtu(solver.time());
         save_checkpoint(speed_bound);
 
@@ -609,7 +662,8 @@ namespace rc_fdem::app
              << ledger.scale << " J)\n"
              << "  " << summary.n_steps << " steps in " << wall_in_steps << " s: "
              << summary.n_triangles * double(summary.n_steps) / wall_in_steps
-             << " triangle-steps/s";
+             << " triangle-steps/s; what each effect cost:\n"
+             << summary.effect_costs.table(wall_in_steps, summary.n_steps);
         for (const auto &p : m.force_passes)
           if (const std::string line = p->report(); !line.empty())
             tail << "\n  " << line;

@@ -40,7 +40,7 @@ namespace rc_fdem::rebar
         const double c0 = E.weight_change[0][e], c1 = E.weight_change[1][e], c2 = E.weight_change[2][e];
         const double lx = c0 * x[n0] + c1 * x[n1] + c2 * x[n2];
         const double ly = c0 * y[n0] + c1 * y[n1] + c2 * y[n2];
-        const double l  = std::hypot(lx, ly);
+        const double l  = std::sqrt(lx * lx + ly * ly); // (lengths of metres: no overflow to guard)
         const SteelLaw &law = steel_laws[E.steel_law[e]];
         const double sigma  = law.update(E.steel[e], l / E.length[e] - 1.0);
         E.stress[e]         = sigma;
@@ -91,7 +91,7 @@ namespace rc_fdem::rebar
                 if (e0 != e1)
                   {
                     const double dx = x[e1] - x[e0], dy = y[e1] - y[e0];
-                    const double len = std::hypot(dx, dy);
+                    const double len = std::sqrt(dx * dx + dy * dy);
                     if (len > 0.0)
                       opening = (gx * dy - gy * dx) / len; // outward normal of side A's edge
                   }
@@ -212,7 +212,7 @@ namespace rc_fdem::rebar
     const auto  &J  = bar_joints;
     const double ux = direction_x[J.element_a[j]] + direction_x[J.element_b[j]];
     const double uy = direction_y[J.element_a[j]] + direction_y[J.element_b[j]];
-    const double norm = std::hypot(ux, uy);
+    const double norm = std::sqrt(ux * ux + uy * uy); // |sum of two unit vectors| <= 2
     if (norm > 0.0)
       return {ux / norm, uy / norm};
     return {direction_x[J.element_a[j]], direction_y[J.element_a[j]]}; // a bar folded back

@@ -61,6 +61,7 @@ namespace rc_fdem
     for (const auto &c : parts.constraints)
       if (c.moves())
         moving_constraints.push_back(&c);
+    name_effects();
 
 
     double bond;
@@ -73,21 +74,55 @@ namespace rc_fdem
   }
 
   void
+  ExplicitSolver::name_effects()
+  {
+    std::string triangles = "triangles (elastic";
+    triangles += parts.damping ? ", viscous damping" : "";
+    triangles += parts.gravity ? ", gravity" : "";
+    triangle_cost = costs.add(triangles + ")");
+    if (parts.joints.n_joints > 0)
+      elastic_joint_cost = costs.add("elastic bond joints");
+    if (parts.fracture_groups)
+      for (const auto &g : *parts.fracture_groups)
+        {
+          std::string name = "fracture of " + g.material_name;
+          name += g.shear_softening ? " (tension and shear" : " (tension";
+          name += g.strain_rate_effect ? ", rate effect)" : ")";
+          fracture_cost.push_back(costs.add(name));
+        }
+    fracture_done.resize(fracture_cost.size());
+    for (const ForcePass *pass : parts.force_passes)
+      pass_cost.push_back(costs.add(pass->effect_name()));
+    if (threads > 1)
+      waiting_cost = costs.add("threads waiting (load imbalance)");
+    ledger_cost = costs.add("energy ledger (history steps)");
+  }
+
+  void
   ExplicitSolver::advance(const bool with_energy)
   {
+    using Clock = EffectCosts::Clock;
     const unsigned int n_tri = parts.triangles.n_triangles;
     const unsigned int n_jnt = parts.joints.n_joints;
     const unsigned int n_groups = fracture_blocks.size();
-    for (ForcePass *pass : parts.force_passes)
-      pass->add_forces(parts.state, *parts.loads, current_time, dt, with_energy);
+    auto clock = Clock::now();
+    for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
+      {
+        parts.force_passes[p]->add_forces(parts.state, *parts.loads, current_time, dt, with_energy);
+        clock = costs.charge_since(pass_cost[p], clock);
+      }
     // the scene's velocities are v(0): the first kick is half a step
     step_input.kick_fraction = steps_done == 0 ? 0.5 : 1.0;
+    Clock::time_point elastic_done, barrier_done;
 #pragma omp parallel num_threads(threads)
     {
+      const bool clock_thread = omp_get_thread_num() == 0;
 #pragma omp for schedule(static) nowait
       for (unsigned int b = 0; b < n_joint_blocks; ++b)
         joints::compute_joint_forces(b * block_size, std::min(n_jnt, (b + 1) * block_size),
                                      parts.joints, parts.bond_law, parts.state, parts.slots);
+      if (clock_thread)
+        elastic_done = Clock::now();
       // Concrete joints write their own slots, so they need no barrier after the
       // elastic ones; the triangle pass below waits for both.
       for (unsigned int g = 0; g < n_groups; ++g)
@@ -99,12 +134,28 @@ namespace rc_fdem
           for (unsigned int b = 0; b < n_fracture_blocks[g]; ++b)
             fracture_blocks[g][b] = pass(b * block_size, std::min(n, (b + 1) * block_size), group,
                                          parts.state, parts.slots, dt);
+          if (clock_thread)
+            fracture_done[g] = Clock::now();
         }
 #pragma omp barrier
+      if (clock_thread)
+        barrier_done = Clock::now();
 #pragma omp for schedule(static)
       for (unsigned int b = 0; b < n_triangle_blocks; ++b)
         block_viscous_power[b] = kernel(b * block_size, std::min(n_tri, (b + 1) * block_size),
                                         parts.triangles, parts.slots, step_input, parts.state);
+    }
+    {
+      // thread 0's share of each loop; the region's start-up goes to the first loop
+      const auto seconds = [](const Clock::time_point a, const Clock::time_point b) {
+        return std::chrono::duration<double>(b - a).count();
+      };
+      if (n_jnt > 0)
+        costs.charge(elastic_joint_cost, seconds(clock, elastic_done)), clock = elastic_done;
+      for (unsigned int g = 0; g < n_groups; ++g)
+        costs.charge(fracture_cost[g], seconds(clock, fracture_done[g])), clock = fracture_done[g];
+      costs.charge(threads > 1 ? waiting_cost : triangle_cost, seconds(clock, barrier_done));
+      costs.charge_since(triangle_cost, barrier_done);
     }
     if (n_groups > 0)
       finish_fracture_passes(with_energy);
@@ -141,6 +192,7 @@ namespace rc_fdem
     // Block results in block order: the same sums on any number of threads.
     if (with_energy)
       fracture_recoverable = 0.0;
+    auto clock = EffectCosts::Clock::now();
     for (unsigned int g = 0; g < fracture_blocks.size(); ++g)
       {
         auto        &group    = (*parts.fracture_groups)[g];
@@ -159,6 +211,7 @@ namespace rc_fdem
             joints::remove_broken_joints(group, parts.slots, parts.state, current_time, steps_done);
             n_fracture_blocks[g] = n_blocks(group.joints.n_joints, block_size);
           }
+        clock = costs.charge_since(fracture_cost[g], clock);
       }
   }
 
@@ -197,6 +250,7 @@ namespace rc_fdem
   energy::EnergyLedger
   ExplicitSolver::step_with_energy()
   {
+    auto clock = EffectCosts::Clock::now();
     const NodalState &s = parts.state;
     energy::EnergyLedger ledger;
     ledger.time        = current_time;
@@ -211,7 +265,9 @@ namespace rc_fdem
     ledger.viscous = viscous_dissipation; // up to the start of this step
     previous_vx = s.vx;
     previous_vy = s.vy;
+    costs.charge_since(ledger_cost, clock);
     advance(true);
+    clock = EffectCosts::Clock::now();
     if (!fracture_blocks.empty())
       {
         // the concrete pass of this step evaluated x(n): its recoverable energy and
@@ -246,6 +302,7 @@ namespace rc_fdem
     ledger.scale   = energy_scale;
     ledger.update_scale();
     energy_scale = ledger.scale;
+    costs.charge_since(ledger_cost, clock);
     return ledger;
   }
   void

@@ -26,6 +26,8 @@ function(rc_comparable file out)
   if(name STREQUAL "summary.json")
     file(READ "${file}" text)
     string(REGEX REPLACE "\n *\"(threads|wall_time_s|triangle_steps_per_second)\": [^\n]*" "" text "${text}")
+    # what each effect cost: wall times, and "threads waiting" on several threads only
+    string(REGEX REPLACE ",\n  \"effects\": \\[[^]]*\\]" "" text "${text}")
   elseif(name MATCHES "\\.(vtu|pvd)$")
     file(READ "${file}" text)
     string(REGEX REPLACE

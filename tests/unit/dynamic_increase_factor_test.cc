@@ -139,4 +139,38 @@ namespace
       factor = limit_factor_change(factor, 9.0, 0.05);
     EXPECT_NEAR(factor, 1.5, 1e-12);
   }
+
+  // The pass's shortcut (no pow where the limiter clamps) must give the bits of the
+  // limiter applied to the exact DIF, for every rate and every factor a point can
+  // carry (a bracket too narrow by one octave fails here).
+  TEST(FactorRateLimiter, ShortcutGivesTheBitsOfTheExactDif)
+  {
+    for (const double strength : {20.0e6, 47.0e6, 80.0e6})
+      for (const double cap : {10.0, 160.0, 1.0e4})
+        {
+          const auto p = make_tensile_dif_parameters(strength, cap);
+          for (double log_rate = -9.0; log_rate < 5.0; log_rate += 0.0137)
+            for (double previous = 1.0; previous < 2.5; previous += 0.00731)
+              for (const double change : {0.0, 1e-4, 1e-3, 0.05})
+                {
+                  const double rate  = std::pow(10.0, log_rate);
+                  const double exact = limit_factor_change(
+                    previous, tensile_dynamic_increase_factor(p, rate), change);
+                  const double fast = rate_limited_dynamic_factor(p, rate, previous, change);
+                  ASSERT_EQ(fast, exact) << "f'c " << strength << ", rate " << rate
+                                         << ", factor " << previous << ", change " << change;
+                }
+        }
+    // exactly at the octave boundaries and the branch point
+    const auto p = make_tensile_dif_parameters(47.0e6);
+    for (int e = 0; e < dif_octaves; ++e)
+      for (const double scale : {1.0 - 1e-15, 1.0, 1.0 + 1e-15})
+        for (const double previous : {1.0, p.octave_below[e], p.octave_above[e], 2.0})
+          {
+            const double rate = std::ldexp(dif_static_strain_rate, e) * scale;
+            EXPECT_EQ(rate_limited_dynamic_factor(p, rate, previous, 1e-3),
+                      limit_factor_change(previous, tensile_dynamic_increase_factor(p, rate), 1e-3))
+              << "octave " << e << ", rate " << rate << ", factor " << previous;
+          }
+  }
 } // namespace

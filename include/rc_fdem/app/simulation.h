@@ -5,6 +5,7 @@
 #include <rc_fdem/app/run_checkpoint.h>
 #include <rc_fdem/app/scene.h>
 #include <rc_fdem/output/output_directory.h>
+#include <rc_fdem/time/effect_costs.h>
 
 #include <memory>
 #include <stdexcept>
@@ -41,6 +42,8 @@ namespace rc_fdem::app
     // a graceful stop (SIGINT, SIGTERM): the run wrote its checkpoint and stopped early
     bool          interrupted = false;
     std::string   output_folder, checkpoint_file; // where the run's files and checkpoint are
+    // wall time per effect over wall_time: set-up, the solver's effects, the loop's output
+    EffectCosts   effect_costs;
   };
 
   /**

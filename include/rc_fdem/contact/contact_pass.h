@@ -73,6 +73,13 @@ namespace rc_fdem::contact
     {
       return friction_dissipation;
     }
+
+    std::string
+    effect_name() const override
+    {
+      return "contact (NBS search, penalty, friction)";
+    }
+
     void
     history_names(std::vector<std::string> &names) const override;
     void

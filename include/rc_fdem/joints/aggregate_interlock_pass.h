@@ -39,6 +39,13 @@ namespace rc_fdem::joints
     {
       return work - stored;
     }
+
+    std::string
+    effect_name() const override
+    {
+      return "aggregate interlock";
+    }
+
     void
     history_names(std::vector<std::string> &names) const override;
     void

@@ -219,9 +219,9 @@ namespace rc_fdem::joints
             if (point.law.damage == 0.0) // frozen by the law once softening starts
               {
                 // strain rate = opening rate / h; closing counts as no rate
-                const double rate   = (o - point.opening) * inv_dt / h;
-                const double target = tensile_dynamic_increase_factor(g.dif, rate);
-                factor = limit_factor_change(point.law.strength_factor, target, g.max_factor_change);
+                const double rate = (o - point.opening) * inv_dt / h;
+                factor = rate_limited_dynamic_factor(g.dif, rate, point.law.strength_factor,
+                                                     g.max_factor_change);
               }
           if constexpr (shear_softening)
             {

@@ -11,6 +11,7 @@
 // SI units: strain rate 1/s, strength Pa. See doc/theory/concrete_joint.md.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -22,13 +23,23 @@ namespace rc_fdem::joints
   inline constexpr double dif_reference_compressive_strength = 10.0e6; // f'c0, Pa
   inline constexpr double dif_default_max_strain_rate = 160.0; // 1/s, top of the tested range
 
+  /** Octaves of rate / rate_s with a DIF bracket (2^47: far past any rate cap). */
+  inline constexpr int dif_octaves = 48;
+
   /** Precomputed constants of the tensile DIF. */
   struct TensileDifParameters
   {
     double exponent;        // delta, -
     double beta;            // -
     double max_strain_rate; // rates above are treated as this one, 1/s
+    // DIF at rate = rate_s 2^e, widened by 1e-14 down (below) and up (above): for
+    // rate / rate_s in [2^e, 2^(e+1)) the DIF lies in [below[e], above[e + 1]]
+    // (the DIF rises with the rate; the widening covers pow's sub-ulp error)
+    std::array<double, dif_octaves + 1> octave_below{}, octave_above{};
   };
+
+  inline double
+  tensile_dynamic_increase_factor(const TensileDifParameters &p, double strain_rate) noexcept;
 
   /**
    * compressive_strength: static compressive strength f'c, Pa (the paper writes
@@ -52,7 +63,14 @@ namespace rc_fdem::joints
                                   "above the static rate 1e-6/s");
     const double delta =
         1.0 / (1.0 + 8.0 * compressive_strength / dif_reference_compressive_strength);
-    return {delta, std::pow(10.0, 6.0 * delta - 2.0), max_strain_rate};
+    TensileDifParameters p{delta, std::pow(10.0, 6.0 * delta - 2.0), max_strain_rate};
+    for (int e = 0; e <= dif_octaves; ++e)
+      {
+        const double dif  = tensile_dynamic_increase_factor(p, std::ldexp(dif_static_strain_rate, e));
+        p.octave_below[e] = dif * (1.0 - 1e-14);
+        p.octave_above[e] = dif * (1.0 + 1e-14);
+      }
+    return p;
   }
 
   /** DIF >= 1 at a strain rate, 1/s; rates at or below 1e-6/s (and NaN) give 1. */
@@ -79,5 +97,33 @@ namespace rc_fdem::joints
   limit_factor_change(const double previous, const double target, const double max_change) noexcept
   {
     return std::min(previous + max_change, std::max(previous - max_change, target));
+  }
+
+  /**
+   * limit_factor_change(previous, tensile_dynamic_increase_factor(p, strain_rate),
+   * max_change), bit for bit, without `pow` where the limiter clamps anyway: the
+   * octave of the rate brackets the DIF (parameters' octave tables), and when the
+   * bracket lies wholly above previous + max_change (or below previous - max_change)
+   * the result is that bound whatever the exact DIF. In an impact most intact points
+   * open faster or slower than their factor can follow, so most take this path.
+   */
+  inline double
+  rate_limited_dynamic_factor(const TensileDifParameters &p, const double strain_rate,
+                              const double previous, const double max_change) noexcept
+  {
+    if (strain_rate > dif_static_strain_rate)
+      {
+        // the ratio as tensile_dynamic_increase_factor() forms it
+        const double rate  = std::min(p.max_strain_rate, strain_rate);
+        const int    octave = std::ilogb(rate / dif_static_strain_rate); // ratio in [2^e, 2^(e+1))
+        if (octave >= 0 && octave < dif_octaves)
+          {
+            if (p.octave_below[octave] >= previous + max_change)
+              return previous + max_change;
+            if (p.octave_above[octave + 1] <= previous - max_change)
+              return previous - max_change;
+          }
+      }
+    return limit_factor_change(previous, tensile_dynamic_increase_factor(p, strain_rate), max_change);
   }
 } // namespace rc_fdem::joints

@@ -43,6 +43,13 @@ namespace rc_fdem::loading
     {
       return 0.0;
     }
+
+    std::string
+    effect_name() const override
+    {
+      return "settling damping (between impacts)";
+    }
+
     void
     history_names(std::vector<std::string> &) const override
     {}

@@ -111,6 +111,13 @@ namespace rc_fdem::rebar
     {
       return dissipated;
     }
+
+    std::string
+    effect_name() const override
+    {
+      return "bars (embedding, bond, steel joints)";
+    }
+
     void
     history_names(std::vector<std::string> &names) const override;
     void

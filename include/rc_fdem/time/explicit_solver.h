@@ -7,6 +7,7 @@
 #include <rc_fdem/joints/elastic_bond_law.h>
 #include <rc_fdem/joints/joint_set.h>
 #include <rc_fdem/loading/constraint.h>
+#include <rc_fdem/time/effect_costs.h>
 #include <rc_fdem/time/failure_diagnosis.h>
 #include <rc_fdem/time/force_pass.h>
 
@@ -93,6 +94,17 @@ namespace rc_fdem
       return stored_energy(bond);
     }
 
+    /**
+     * Wall time per effect of the steps done so far by this solver: the triangles, the
+     * elastic bond joints, each fracture group, each force pass, the threads' waiting
+     * at the barrier (several threads only) and the energy ledger of history steps.
+     */
+    const EffectCosts &
+    effect_costs() const
+    {
+      return costs;
+    }
+
     /** Fastest node, inverted triangles: checked on history steps (read-only). */
     StateExtremes
     state_extremes() const
@@ -133,6 +145,8 @@ namespace rc_fdem
     stored_energy(double &bond_energy) const;
     void
     finish_fracture_passes(bool with_energy);
+    void
+    name_effects();
 
     SolverParts      parts;
     double           dt;
@@ -147,6 +161,13 @@ namespace rc_fdem
     std::vector<std::vector<joints::ConcretePassBlock>> fracture_blocks;
     std::vector<unsigned int> n_fracture_blocks;
     double fracture_recoverable = 0.0; // of the last energy pass, J
+
+    // what each effect cost: indices into `costs`, and the clock reads of the parallel
+    // region (made by thread 0: its share of each loop, the rest is waiting)
+    EffectCosts               costs;
+    unsigned int              triangle_cost, elastic_joint_cost = 0, waiting_cost = 0, ledger_cost;
+    std::vector<unsigned int> fracture_cost, pass_cost;
+    std::vector<EffectCosts::Clock::time_point> fracture_done;
 
     double        current_time = 0.0;
     unsigned long steps_done   = 0;

@@ -57,6 +57,10 @@ namespace rc_fdem
     virtual double
     dissipated_energy() const = 0;
 
+    /** The effect's name in the run's cost table (summary.json "effects"). */
+    virtual std::string
+    effect_name() const = 0;
+
     /** Names of the history.csv columns this effect writes (energies, forces, probes). */
     virtual void
     history_names(std::vector<std::string> &names) const = 0;

@@ -1,0 +1,102 @@
+# What each effect cost (issue 15): summary.json lists the effects the scene switched
+# on under "effects", each with its wall time, share and time per step, and the list
+# accounts for the run's wall time. The times inside the solver are measured per
+# effect (thread 0's clock reads around each loop); set-up and the loop's output are
+# measured around them, so a loop or pass whose time is not charged shows as a sum
+# short of the wall time.
+#
+#   cmake -DRC_FDEM=<program> -DWORK_DIR=<scratch> -DSCENE_DIR=<scene folder>
+#         "-DEXPECTED=<name start>|..." "-DABSENT=<name start>|..." -P check_effect_costs.cmake
+cmake_minimum_required(VERSION 3.19) # string(JSON)
+include(${CMAKE_CURRENT_LIST_DIR}/test_helpers.cmake)
+rc_require(RC_FDEM WORK_DIR SCENE_DIR EXPECTED)
+
+rc_copy_scene_folder("${SCENE_DIR}/scene.prm" "${WORK_DIR}/input" scene_copy)
+rc_run(run "${WORK_DIR}/input" --threads 2 "${scene_copy}")
+rc_expect_status(run 0)
+rc_expect_match(stdout "${run_stdout}" "what each effect cost:" " sum +[0-9.]+ +[0-9.]+%")
+
+# cmake's math() has integers only: the figures (printed as fixed-point decimals) in
+# millionths
+function(rc_millionths value out)
+  # string(JSON) gives numbers as doubles: fixed (0.0056810000000000003) or with an
+  # exponent (1.0000000000000001e-05)
+  if(NOT value MATCHES "^([0-9]+)(\\.([0-9]*))?([eE]([-+]?[0-9]+))?$")
+    message(FATAL_ERROR "not a non-negative number: '${value}'")
+  endif()
+  set(whole "${CMAKE_MATCH_1}")
+  set(digits "${CMAKE_MATCH_3}")
+  set(exponent 0)
+  if(CMAKE_MATCH_5)
+    set(exponent "${CMAKE_MATCH_5}")
+  endif()
+  # shift the decimal point by the exponent, then keep six decimals
+  math(EXPR keep "6 + ${exponent}")
+  if(keep LESS 0)
+    set(${out} 0 PARENT_SCOPE)
+    return()
+  endif()
+  string(SUBSTRING "${digits}0000000000000000" 0 ${keep} fraction)
+  string(REGEX REPLACE "^0+" "" number "${whole}${fraction}")
+  if(number STREQUAL "")
+    set(number 0)
+  endif()
+  set(${out} ${number} PARENT_SCOPE)
+endfunction()
+
+file(READ "${WORK_DIR}/input/out/summary.json" json)
+string(JSON wall GET "${json}" wall_time_s)
+string(JSON n_effects LENGTH "${json}" effects)
+set(names "")
+set(total_us 0)
+set(share_ppm 0)
+math(EXPR last "${n_effects} - 1")
+foreach(i RANGE ${last})
+  string(JSON name GET "${json}" effects ${i} name)
+  string(JSON seconds GET "${json}" effects ${i} wall_time_s)
+  string(JSON share GET "${json}" effects ${i} share)
+  string(JSON per_step GET "${json}" effects ${i} us_per_step)
+  message(STATUS "  ${name}: ${seconds} s, share ${share}, ${per_step} us per step")
+  list(APPEND names "${name}")
+  rc_millionths("${seconds}" us) # (a negative time fails the pattern)
+  rc_millionths("${share}" ppm)
+  math(EXPR total_us "${total_us} + ${us}")
+  math(EXPR share_ppm "${share_ppm} + ${ppm}")
+endforeach()
+rc_millionths("${wall}" wall_us)
+math(EXPR low "${wall_us} * 95 / 100")
+math(EXPR high "${wall_us} * 105 / 100")
+message(STATUS "the effects add up to ${total_us} us of the wall time ${wall_us} us; "
+               "shares to ${share_ppm} ppm")
+if(total_us LESS low OR total_us GREATER high)
+  message(FATAL_ERROR "the effects' wall times add up to ${total_us} us, not to the run's "
+                      "wall time ${wall_us} us within 5 %: a loop or pass is not charged")
+endif()
+if(share_ppm LESS 950000 OR share_ppm GREATER 1050000)
+  message(FATAL_ERROR "the effects' shares add up to ${share_ppm} ppm, not to 1 within 5 %")
+endif()
+
+string(REPLACE "|" ";" expected "${EXPECTED}")
+foreach(start ${expected})
+  set(found FALSE)
+  foreach(name ${names})
+    string(FIND "${name}" "${start}" at)
+    if(at EQUAL 0)
+      set(found TRUE)
+    endif()
+  endforeach()
+  if(NOT found)
+    message(FATAL_ERROR "no effect named '${start}...' in summary.json: ${names}")
+  endif()
+endforeach()
+if(DEFINED ABSENT)
+  string(REPLACE "|" ";" absent "${ABSENT}")
+  foreach(start ${absent})
+    foreach(name ${names})
+      string(FIND "${name}" "${start}" at)
+      if(at EQUAL 0)
+        message(FATAL_ERROR "effect '${name}' is listed, but the scene does not switch it on")
+      endif()
+    endforeach()
+  endforeach()
+endif()
