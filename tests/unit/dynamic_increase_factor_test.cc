@@ -161,16 +161,18 @@ namespace
                                          << ", factor " << previous << ", change " << change;
                 }
         }
-    // exactly at the octave boundaries and the branch point
+    // exactly at the bracket boundaries (and next to them), the branch point among them
     const auto p = make_tensile_dif_parameters(47.0e6);
-    for (int e = 0; e < dif_octaves; ++e)
+    for (int b = 0; b < dif_brackets; ++b)
       for (const double scale : {1.0 - 1e-15, 1.0, 1.0 + 1e-15})
-        for (const double previous : {1.0, p.octave_below[e], p.octave_above[e], 2.0})
+        for (const double previous : {1.0, p.bracket_below[b], p.bracket_above[b], 2.0})
           {
-            const double rate = std::ldexp(dif_static_strain_rate, e) * scale;
-            EXPECT_EQ(rate_limited_dynamic_factor(p, rate, previous, 1e-3),
+            const double ratio = std::ldexp(1.0 + double(b % dif_steps_per_octave) / dif_steps_per_octave,
+                                            b / dif_steps_per_octave);
+            const double rate  = dif_static_strain_rate * ratio * scale;
+            ASSERT_EQ(rate_limited_dynamic_factor(p, rate, previous, 1e-3),
                       limit_factor_change(previous, tensile_dynamic_increase_factor(p, rate), 1e-3))
-              << "octave " << e << ", rate " << rate << ", factor " << previous;
+              << "bracket " << b << ", rate " << rate << ", factor " << previous;
           }
   }
 } // namespace

@@ -11,10 +11,12 @@
 // SI units: strain rate 1/s, strength Pa. See doc/theory/concrete_joint.md.
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace rc_fdem::joints
 {
@@ -23,8 +25,13 @@ namespace rc_fdem::joints
   inline constexpr double dif_reference_compressive_strength = 10.0e6; // f'c0, Pa
   inline constexpr double dif_default_max_strain_rate = 160.0; // 1/s, top of the tested range
 
-  /** Octaves of rate / rate_s with a DIF bracket (2^47: far past any rate cap). */
-  inline constexpr int dif_octaves = 48;
+  /**
+   * Brackets of the DIF for the limiter's shortcut (rate_limited_dynamic_factor()):
+   * rate / rate_s from 1 to 2^48 (far past any rate cap) in octaves of 64 steps, each
+   * spanning a DIF ratio of 2^(delta / 64), about 1.0003.
+   */
+  inline constexpr int dif_octaves = 48, dif_steps_per_octave = 64;
+  inline constexpr int dif_brackets = dif_octaves * dif_steps_per_octave;
 
   /** Precomputed constants of the tensile DIF. */
   struct TensileDifParameters
@@ -32,10 +39,10 @@ namespace rc_fdem::joints
     double exponent;        // delta, -
     double beta;            // -
     double max_strain_rate; // rates above are treated as this one, 1/s
-    // DIF at rate = rate_s 2^e, widened by 1e-14 down (below) and up (above): for
-    // rate / rate_s in [2^e, 2^(e+1)) the DIF lies in [below[e], above[e + 1]]
-    // (the DIF rises with the rate; the widening covers pow's sub-ulp error)
-    std::array<double, dif_octaves + 1> octave_below{}, octave_above{};
+    // DIF at rate / rate_s = 2^e (1 + k / 64), bracket b = 64 e + k, widened by 1e-14
+    // down (below) and up (above): in bracket b the DIF lies in [below[b], above[b + 1]]
+    // (it rises with the rate; the widening covers pow's sub-ulp error)
+    std::vector<double> bracket_below, bracket_above;
   };
 
   inline double
@@ -63,12 +70,15 @@ namespace rc_fdem::joints
                                   "above the static rate 1e-6/s");
     const double delta =
         1.0 / (1.0 + 8.0 * compressive_strength / dif_reference_compressive_strength);
-    TensileDifParameters p{delta, std::pow(10.0, 6.0 * delta - 2.0), max_strain_rate};
-    for (int e = 0; e <= dif_octaves; ++e)
+    TensileDifParameters p{delta, std::pow(10.0, 6.0 * delta - 2.0), max_strain_rate, {}, {}};
+    p.bracket_below.resize(dif_brackets + 1), p.bracket_above.resize(dif_brackets + 1);
+    for (int b = 0; b <= dif_brackets; ++b)
       {
-        const double dif  = tensile_dynamic_increase_factor(p, std::ldexp(dif_static_strain_rate, e));
-        p.octave_below[e] = dif * (1.0 - 1e-14);
-        p.octave_above[e] = dif * (1.0 + 1e-14);
+        const double ratio = std::ldexp(1.0 + double(b % dif_steps_per_octave) / dif_steps_per_octave,
+                                        b / dif_steps_per_octave);
+        const double dif   = tensile_dynamic_increase_factor(p, dif_static_strain_rate * ratio);
+        p.bracket_below[b] = dif * (1.0 - 1e-14);
+        p.bracket_above[b] = dif * (1.0 + 1e-14);
       }
     return p;
   }
@@ -113,14 +123,17 @@ namespace rc_fdem::joints
   {
     if (strain_rate > dif_static_strain_rate)
       {
-        // the ratio as tensile_dynamic_increase_factor() forms it
-        const double rate  = std::min(p.max_strain_rate, strain_rate);
-        const int    octave = std::ilogb(rate / dif_static_strain_rate); // ratio in [2^e, 2^(e+1))
-        if (octave >= 0 && octave < dif_octaves)
+        // the ratio as tensile_dynamic_increase_factor() forms it; its bracket from the
+        // exponent and the mantissa's leading 6 bits (ratio >= 1: a normal number)
+        const double ratio = std::min(p.max_strain_rate, strain_rate) / dif_static_strain_rate;
+        std::uint64_t bits;
+        std::memcpy(&bits, &ratio, sizeof bits);
+        const int bracket = int((bits >> 46) & 0x1ffff) - 1023 * dif_steps_per_octave;
+        if (bracket >= 0 && bracket < dif_brackets)
           {
-            if (p.octave_below[octave] >= previous + max_change)
+            if (p.bracket_below[bracket] >= previous + max_change)
               return previous + max_change;
-            if (p.octave_above[octave + 1] <= previous - max_change)
+            if (p.bracket_above[bracket + 1] <= previous - max_change)
               return previous - max_change;
           }
       }
