@@ -370,6 +370,10 @@ namespace rc_fdem::app
             n_steps;
 
         {
+          // where dt_critical is reached: the mesh to coarsen or improve for a larger step
+          const unsigned int limiting      = m.critical.limiting_node;
+          const std::string &limiting_body =
+            scene.bodies[m.mesh.triangle_body[limiting % m.mesh.n_triangles]].name;
           std::ostringstream head;
           head << app::version_string() << ": scene '" << scene.name << "' (" << scene.file
                << "): " << m.mesh.n_triangles << " triangles, " << m.mesh.joints.size()
@@ -381,7 +385,8 @@ namespace rc_fdem::app
                << (m.critical.limited_by_force_passes ? "contact or bars" :
                    m.critical.limited_by_joint        ? "the joint penalty" :
                                                         "the triangles")
-               << ")\n"
+               << " at a node of body '" << limiting_body << "' at (" << m.mesh.reference_x[limiting]
+               << ", " << m.mesh.reference_y[limiting] << ") m)\n"
                << (dt > m.critical.dt_critical ?
                      "  warning: dt exceeds dt_critical ('Time/Safety factor' above 1): stability is "
                      "not guaranteed; the energy residual bound stops a run that goes unstable\n" :
