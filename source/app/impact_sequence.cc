@@ -1,4 +1,5 @@
 #include <rc_fdem/app/impact_sequence.h>
+#include <rc_fdem/checkpoint/checkpoint_file.h>
 #include <rc_fdem/contact/contact_pass.h>
 #include <rc_fdem/time/explicit_solver.h>
 
@@ -6,10 +7,71 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace rc_fdem::app
 {
+  namespace
+  {
+    using checkpoint::CheckpointError;
+
+    // A list of stage records in a checkpoint: their numbers as one array each of
+    // reals and counts (a fixed number per stage), the end reasons one per line.
+    constexpr unsigned int reals_per_stage = 12, counts_per_stage = 4;
+
+    void
+    write_stages(checkpoint::CheckpointWriter &file, const std::string &prefix,
+                 const std::vector<StageResult> &stages)
+    {
+      std::vector<double>        reals;
+      std::vector<unsigned long> counts;
+      std::string                reasons;
+      for (const StageResult &r : stages)
+        {
+          reals.insert(reals.end(), {r.drop_mass, r.start_time, r.end_time, r.weight_lifted_at,
+                                     r.peak_midspan_displacement, r.time_of_peak,
+                                     r.residual_midspan_displacement, r.peak_impact_force,
+                                     r.peak_support_reaction, r.energy_residual, r.settling_energy,
+                                     r.wall_time});
+          counts.insert(counts.end(), {r.start_step, r.end_step, r.broken_joints, r.yielded_bars});
+          reasons += r.end_reason + '\n';
+        }
+      file.write(prefix + "/count", static_cast<unsigned int>(stages.size()));
+      file.write(prefix + "/reals", reals);
+      file.write(prefix + "/counts", counts);
+      file.write(prefix + "/end_reasons", reasons);
+    }
+
+    std::vector<StageResult>
+    read_stages(const checkpoint::CheckpointReader &file, const std::string &prefix)
+    {
+      const auto                 n = file.read_value<unsigned int>(prefix + "/count");
+      std::vector<double>        reals;
+      std::vector<unsigned long> counts;
+      file.read_sized(prefix + "/reals", reals, reals_per_stage * n);
+      file.read_sized(prefix + "/counts", counts, counts_per_stage * n);
+      std::istringstream       reasons(file.read_string(prefix + "/end_reasons"));
+      std::vector<StageResult> stages(n);
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          StageResult  &r = stages[k];
+          const double *a = &reals[reals_per_stage * k];
+          r.drop_mass = a[0], r.start_time = a[1], r.end_time = a[2], r.weight_lifted_at = a[3];
+          r.peak_midspan_displacement = a[4], r.time_of_peak = a[5];
+          r.residual_midspan_displacement = a[6], r.peak_impact_force = a[7];
+          r.peak_support_reaction = a[8], r.energy_residual = a[9], r.settling_energy = a[10];
+          r.wall_time = a[11];
+          const unsigned long *c = &counts[counts_per_stage * k];
+          r.start_step = c[0], r.end_step = c[1];
+          r.broken_joints = static_cast<unsigned int>(c[2]), r.yielded_bars = static_cast<unsigned int>(c[3]);
+          if (!std::getline(reasons, r.end_reason))
+            throw CheckpointError("dataset '" + prefix + "/end_reasons' does not hold one line per stage");
+        }
+      return stages;
+    }
+  } // namespace
+
   ImpactSequence::ImpactSequence(const Scene &scene, Model &model, const double dt)
     : scene(scene)
     , model(model)
@@ -149,6 +211,7 @@ namespace rc_fdem::app
       }
     weight_handling += weight_energy_terms(solver) - before;
     open.weight_lifted_at = solver.time();
+    lifted_in             = stage + 1;
     phase                 = Phase::settling;
     settling.set_coefficient(input.stages[stage].settling_damping);
   }
@@ -198,7 +261,9 @@ namespace rc_fdem::app
   ImpactSequence::after_step(const ExplicitSolver &solver, const energy::EnergyLedger *ledger,
                              const double wall_time)
   {
-    just_ended = false;
+    just_ended     = false;
+    lifted_in      = 0;
+    last_wall_time = wall_time;
     if (done)
       return true;
     const double t = solver.time();
@@ -282,6 +347,82 @@ namespace rc_fdem::app
         finished.push_back(open);
       }
     done = true;
+  }
+
+  void
+  ImpactSequence::save(checkpoint::CheckpointWriter &file, const std::string &prefix) const
+  {
+    checkpoint::Scope out(file, prefix);
+    out.write("n_stages", static_cast<unsigned int>(input.stages.size()));
+    out.write("stage", stage);
+    out.write("phase", static_cast<unsigned int>(phase));
+    out.write("flags", std::vector<unsigned int>{struck, just_ended, done});
+    // the open stage's wall time so far (negative start): the restarted run's clock starts at 0
+    out.write("times", std::vector<double>{rest_since, settling_at_start, wall_at_start - last_wall_time});
+    out.write("weight_handling", weight_handling);
+    out.write("energy_scale", energy_scale);
+    // the weight's masses (the stage's drop mass) and inverse masses (0: lifted and held)
+    std::vector<double> mass, inverse_x, inverse_y;
+    for (const unsigned int i : weight_nodes)
+      {
+        mass.push_back(model.state.mass[i]);
+        inverse_x.push_back(model.state.inverse_mass_x[i]);
+        inverse_y.push_back(model.state.inverse_mass_y[i]);
+      }
+    out.write("weight/mass", mass);
+    out.write("weight/inverse_mass_x", inverse_x);
+    out.write("weight/inverse_mass_y", inverse_y);
+    write_stages(file, prefix + "/open", {open});
+    write_stages(file, prefix + "/finished", finished);
+    settling.save(file, prefix + "/settling");
+  }
+
+  void
+  ImpactSequence::load(const checkpoint::CheckpointReader &file, const std::string &prefix)
+  {
+    const checkpoint::Scope in(file, prefix);
+    if (!file.has(prefix + "/stage"))
+      throw CheckpointError("it holds no state of the impact sequence (written by a version that did "
+                            "not checkpoint sequences)");
+    const auto n_stages = in.read_value<unsigned int>("n_stages");
+    if (n_stages != input.stages.size())
+      throw CheckpointError("a checkpoint of a sequence of " + std::to_string(n_stages) +
+                            " impacts; the scene has " + std::to_string(input.stages.size()));
+    stage = in.read_value<unsigned int>("stage");
+    const auto stored_phase = in.read_value<unsigned int>("phase");
+    if (stage >= n_stages || stored_phase > static_cast<unsigned int>(Phase::settling))
+      throw CheckpointError("its impact-sequence state is damaged (stage " + std::to_string(stage + 1) +
+                            ", phase " + std::to_string(stored_phase) + ")");
+    phase = static_cast<Phase>(stored_phase);
+    std::vector<unsigned int> flags;
+    in.read_sized("flags", flags, 3);
+    struck = flags[0] != 0, just_ended = flags[1] != 0, done = flags[2] != 0;
+    std::vector<double> times;
+    in.read_sized("times", times, 3);
+    rest_since = times[0], settling_at_start = times[1], wall_at_start = times[2];
+    last_wall_time  = 0.0;
+    weight_handling = in.read_value<double>("weight_handling");
+    energy_scale    = in.read_value<double>("energy_scale");
+    std::vector<double> mass, inverse_x, inverse_y;
+    in.read_sized("weight/mass", mass, weight_nodes.size());
+    in.read_sized("weight/inverse_mass_x", inverse_x, weight_nodes.size());
+    in.read_sized("weight/inverse_mass_y", inverse_y, weight_nodes.size());
+    for (unsigned int j = 0; j < weight_nodes.size(); ++j)
+      {
+        const unsigned int i        = weight_nodes[j];
+        model.state.mass[i]           = mass[j];
+        model.state.inverse_mass_x[i] = inverse_x[j];
+        model.state.inverse_mass_y[i] = inverse_y[j];
+      }
+    const auto opened = read_stages(file, prefix + "/open");
+    if (opened.size() != 1)
+      throw CheckpointError("dataset '" + prefix + "/open' does not hold one stage");
+    open     = opened.front();
+    finished = read_stages(file, prefix + "/finished");
+    if (finished.size() > n_stages || (!done && finished.size() != stage))
+      throw CheckpointError("its impact-sequence state is damaged (" + std::to_string(finished.size()) +
+                            " finished stages at stage " + std::to_string(stage + 1) + ")");
+    settling.load(file, prefix + "/settling");
   }
 
   std::string

@@ -86,6 +86,22 @@ namespace rc_fdem::app
   }
 
   std::uint64_t
+  scene_hash_without_impacts(const Scene &scene)
+  {
+    Hash hash;
+    for (const auto &[name, value] : scene.entries)
+      if (name.rfind("Output/", 0) != 0 && name != "Time/End time" && name.rfind("Impact ", 0) != 0)
+        hash.add(name + " = " + value);
+    return hash.value;
+  }
+
+  std::string
+  impact_checkpoint_file_name(const unsigned int impact)
+  {
+    return "checkpoint-impact-" + std::to_string(impact) + ".h5";
+  }
+
+  std::uint64_t
   mesh_hash(const Model &model)
   {
     Hash       hash;
@@ -97,11 +113,11 @@ namespace rc_fdem::app
   }
 
   std::uintmax_t
-  write_checkpoint(const std::string &folder, const Scene &scene, const Model &model,
-                   const ExplicitSolver &solver, const LoopState &loop,
+  write_checkpoint(const std::string &folder, const std::string &file_name, const Scene &scene,
+                   const Model &model, const ExplicitSolver &solver, const LoopState &loop,
                    const std::vector<NamedState> &extra)
   {
-    const std::string file      = folder + "/" + checkpoint_file_name;
+    const std::string file      = folder + "/" + file_name;
     const std::string temporary = file + ".tmp";
     {
       CheckpointWriter out(temporary);
@@ -110,6 +126,8 @@ namespace rc_fdem::app
       out.write("header/program_version", version_string());
       out.write("header/scene_name", scene.name);
       out.write("header/scene_hash", scene_hash(scene));
+      out.write("header/scene_hash_without_impacts", scene_hash_without_impacts(scene));
+      out.write("header/impacts", static_cast<unsigned int>(scene.impacts.stages.size()));
       out.write("header/mesh_hash", mesh_hash(model));
       out.write("header/mesh_counts", mesh_counts(model));
       out.write("header/time", solver.time());
@@ -157,9 +175,27 @@ namespace rc_fdem::app
         program_version = reader->read_string("header/program_version");
         const std::string name = reader->read_string("header/scene_name");
         if (reader->read_value<std::uint64_t>("header/scene_hash") != scene_hash(scene))
-          throw CheckpointError("a checkpoint of another scene: scene '" + name + "' with parameters " +
-                                "other than those of '" + scene.file + "' (only Output/ entries and " +
-                                "Time/End time may change for a restart)");
+          {
+            // the same model with other impacts: a sequence continues only with its own stages
+            if (reader->has("header/scene_hash_without_impacts") &&
+                reader->read_value<std::uint64_t>("header/scene_hash_without_impacts") ==
+                  scene_hash_without_impacts(scene))
+              {
+                const auto stored = reader->read_value<unsigned int>("header/impacts");
+                const auto here   = static_cast<unsigned int>(scene.impacts.stages.size());
+                const auto what   = [](const unsigned int n) {
+                  return n == 0 ? std::string("no impact sequence") :
+                                  std::to_string(n) + " impact" + (n == 1 ? "" : "s");
+                };
+                throw CheckpointError("a checkpoint of another impact sequence: scene '" + name + "' ran " +
+                                      what(stored) + ", '" + scene.file + "' has " + what(here) +
+                                      (stored == here ? " with other 'Impact <k>' entries" : "") +
+                                      " (a restart continues the checkpoint's own impacts)");
+              }
+            throw CheckpointError("a checkpoint of another scene: scene '" + name + "' with parameters " +
+                                  "other than those of '" + scene.file + "' (only Output/ entries and " +
+                                  "Time/End time may change for a restart)");
+          }
         std::vector<unsigned long> counts;
         reader->read("header/mesh_counts", counts);
         if (reader->read_value<std::uint64_t>("header/mesh_hash") != mesh_hash(model))
@@ -211,6 +247,20 @@ namespace rc_fdem::app
   }
 
   void
+  Checkpoint::load_extra(const std::vector<NamedState> &extra) const
+  {
+    try
+      {
+        for (const auto &[name, part] : extra)
+          part->load(*reader, "extra/" + name);
+      }
+    catch (const CheckpointError &e)
+      {
+        throw InputError(path, "", e.what());
+      }
+  }
+
+  void
   Checkpoint::load(Model &model, ExplicitSolver &solver, LoopState &loop,
                    const std::vector<NamedState> &extra) const
   {
@@ -223,8 +273,7 @@ namespace rc_fdem::app
           throw CheckpointError("it holds another set of effects (contact, bars, interlock)");
         for (unsigned int p = 0; p < model.force_passes.size(); ++p)
           model.force_passes[p]->load(*reader, "passes/" + std::to_string(p));
-        for (const auto &[name, part] : extra)
-          part->load(*reader, "extra/" + name);
+        load_extra(extra);
         loop = records;
         std::vector<double> residuals;
         reader->read_sized("loop/residuals", residuals, 3);

@@ -234,19 +234,25 @@ namespace rc_fdem::app
                   << " (a unit slip? 1e-3 s is one every millisecond)";
           throw InputError(scene.file, "Output/VTU interval", problem.str());
         }
+    if (!scene.impacts.stages.empty())
+      sequence.emplace(scene, the_model, dt);
   }
 
   void
   Simulation::restart_from(const std::string &checkpoint_file)
   {
     namespace fs = std::filesystem;
-    // the stages' own state (stage, phase, handling and settling work, peaks) is not in
-    // the checkpoint yet: a continued sequence would not be the uninterrupted one
-    if (!scene.impacts.stages.empty())
-      throw InputError(checkpoint_file, "",
-                       "the scene runs an impact sequence ('Impact <k>' subsections); restarting "
-                       "a sequence from a checkpoint is not supported yet (doc/impact_sequences.md)");
     restart = std::make_unique<Checkpoint>(checkpoint_file, scene, the_model);
+    if (sequence)
+      {
+        // the sequence's state now, so that a checkpoint it cannot continue writes nothing
+        restart->load_extra({{ImpactSequence::checkpoint_name, &*sequence}});
+        if (sequence->all_done())
+          throw InputError(checkpoint_file, "",
+                           "the impact sequence had ended at this checkpoint (all " +
+                             std::to_string(scene.impacts.stages.size()) +
+                             " impacts): nothing is left to continue");
+      }
     const std::string source = restart->folder();
     for (const auto &name : restart->earlier_outputs())
       if (!fs::is_regular_file(source + "/" + name))
@@ -301,26 +307,32 @@ namespace rc_fdem::app
     auto wall_seconds = [&]() {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
-    // scenes with 'Impact <k>' subsections: the stages, before the solver (the first
-    // drop-weight is part of the initial state)
-    std::optional<ImpactSequence> sequence;
     try
       {
         std::filesystem::copy_file(scene.file, folder.path() + "/scene.prm",
                                    std::filesystem::copy_options::overwrite_existing);
         if (restart) // the outputs up to the checkpoint go on in this run's folder
-          for (const auto &name : restart->earlier_outputs())
-            std::filesystem::copy_file(restart->folder() + "/" + name, folder.path() + "/" + name,
-                                       std::filesystem::copy_options::overwrite_existing);
+          {
+            for (const auto &name : restart->earlier_outputs())
+              std::filesystem::copy_file(restart->folder() + "/" + name, folder.path() + "/" + name,
+                                         std::filesystem::copy_options::overwrite_existing);
+            // and the checkpoints of the impacts ended before it, where they are beside it
+            // (the earlier run's folder is replaced once this run finishes)
+            for (unsigned int k = 1; sequence && k <= sequence->results().size(); ++k)
+              if (const std::string name = impact_checkpoint_file_name(k);
+                  std::filesystem::is_regular_file(restart->folder() + "/" + name))
+                std::filesystem::copy_file(restart->folder() + "/" + name, folder.path() + "/" + name,
+                                           std::filesystem::copy_options::overwrite_existing);
+          }
 
         std::vector<ForcePass *> passes;
         for (auto &p : m.force_passes)
           passes.push_back(p.get());
-        if (!scene.impacts.stages.empty())
-          {
-            sequence.emplace(scene, m, dt);
-            passes.push_back(sequence->settling_pass());
-          }
+        if (sequence)
+          passes.push_back(sequence->settling_pass());
+        std::vector<NamedState> extra_state;
+        if (sequence)
+          extra_state.push_back({ImpactSequence::checkpoint_name, &*sequence});
         ExplicitSolver solver({m.triangles, m.joints, m.bond_law, m.slots, m.state, m.constraints,
                                m.mesh.reference_x, m.mesh.reference_y, m.damping, m.gravity,
                                m.gravity_x, m.gravity_y, &m.fracture_groups, passes, &m.loads},
@@ -329,7 +341,7 @@ namespace rc_fdem::app
         LoopState loop;
         if (restart)
           {
-            restart->load(m, solver, loop);
+            restart->load(m, solver, loop, extra_state);
             summary.max_relative_residual   = loop.max_relative_residual;
             summary.final_relative_residual = loop.final_relative_residual;
             ledger                          = loop.ledger;
@@ -423,17 +435,17 @@ namespace rc_fdem::app
           }
         else
           write_vtu(0.0);
-        auto save_checkpoint = [&](const double speed_bound) {
+        auto save_checkpoint = [&](const double speed_bound, const std::string &file_name) {
           const auto began = std::chrono::steady_clock::now();
           LoopState  now{history->bytes_written(), vtu.records(),
                         joint_vtu ? joint_vtu->records() : LoopState::Records{},
                         bar_vtu ? bar_vtu->records() : LoopState::Records{},
                         summary.max_relative_residual, summary.final_relative_residual, speed_bound,
                         ledger};
-          const auto bytes = write_checkpoint(folder.path(), scene, m, solver, now);
-          char       line[256];
-          std::snprintf(line, sizeof line, "  checkpoint at t = %.4g s, step %lu: %.3g MB in %.3g s",
-                        solver.time(), solver.n_steps(), bytes / 1e6,
+          const auto bytes = write_checkpoint(folder.path(), file_name, scene, m, solver, now, extra_state);
+          char       line[512];
+          std::snprintf(line, sizeof line, "  checkpoint at t = %.4g s, step %lu: %s, %.3g MB in %.3g s",
+                        solver.time(), solver.n_steps(), file_name.c_str(), bytes / 1e6,
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count());
           log.print(line);
         };
@@ -517,11 +529,18 @@ namespace rc_fdem::app
               {
                 const bool all_done =
                   sequence->after_step(solver, history_step ? &ledger : nullptr, wall_seconds());
+                if (const unsigned int k = sequence->weight_lifted_in(); k > 0)
+                  log.print("  impact " + std::to_string(k) + ": weight lifted away at t = " +
+                            seconds(solver.time()) + ", step " + std::to_string(solver.n_steps()));
                 if (sequence->stage_ended())
                   {
                     log.print(sequence->report(sequence->results().back(), sequence->results().size() - 1));
-                    if (!all_done) // the crack pattern after each impact (the last one below)
-                      write_vtu(solver.time());
+                    // the crack pattern and the state after each impact (the last one's below)
+                    if (!all_done)
+                      {
+                        write_vtu(solver.time());
+                        save_checkpoint(speed_bound, impact_checkpoint_file_name(sequence->results().size()));
+                      }
                   }
                 if (all_done)
                   break;
@@ -533,7 +552,7 @@ namespace rc_fdem::app
             if (s + 1 == n_steps)
               break;
             if (checkpoint_every > 0 && (s + 1) % checkpoint_every == 0)
-              save_checkpoint(speed_bound);
+              save_checkpoint(speed_bound, checkpoint_file_name);
             // a graceful stop, looked at on history steps only
             if (history_step && stop_after_steps > 0 && s + 1 >= stop_after_steps)
               checkpoint::request_stop();
@@ -565,7 +584,7 @@ namespace rc_fdem::app
         if (summary.interrupted)
           {
             if (checkpoint_every == 0 || (solver.n_steps() % checkpoint_every) != 0)
-              save_checkpoint(speed_bound);
+              save_checkpoint(speed_bound, checkpoint_file_name);
             summary.wall_time =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             record_fracture();
@@ -583,7 +602,9 @@ namespace rc_fdem::app
         const double wall_in_steps =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         write_vtu(solver.time());
-        save_checkpoint(speed_bound);
+        save_checkpoint(speed_bound, checkpoint_file_name);
+        if (sequence && sequence->all_done()) // the last impact ended by its own criterion
+          save_checkpoint(speed_bound, impact_checkpoint_file_name(sequence->results().size()));
 
         summary.n_steps   = solver.n_steps();
         summary.end_time  = solver.time();

@@ -1,24 +1,47 @@
 # Checkpoint and restart (doc/checkpoint_restart.md), cmake -P driver.
 #   -DRC_FDEM=... -DWORK_DIR=... -DSCENE_DIR=<folder with scene.prm> -DMODE=...
-# MODE stop     (-DTHREADS=1|2 -DSTOP_AFTER=N): a reference run to the end; then, per
-#               thread count, a run stopped by --stop-after-steps N (the flag SIGTERM
-#               raises: exit 4, checkpoint + summary "interrupted" in out.failed) and
-#               restarted with --restart out.failed/checkpoint.h5 to the end: history.csv,
-#               breaks.csv, every VTU and PVD file and summary.json (but its wall time and
-#               thread count) must be byte-identical to the reference's.
-# MODE sigterm  the same, stopped by SIGTERM once the first progress line is in the log.
+#   [-DSCENE=<scene file>]: another scene than SCENE_DIR/scene.prm (its folder is copied
+#               with it: fragments it includes)
+# MODE stop     (-DTHREADS=1|2 -DSTOP_AFTER=N|...): a reference run to the end; then, per
+#               thread count and stop, a run stopped by --stop-after-steps N (the flag
+#               SIGTERM raises: exit 4, checkpoint + summary "interrupted" in out.failed)
+#               and restarted with --restart out.failed/checkpoint.h5 to the end:
+#               history.csv, breaks.csv, every VTU and PVD file and summary.json (but its
+#               wall time and thread count) must be byte-identical to the reference's.
+#               A stop 'impact:K' or 'settling:K' (impact sequences) is the middle of
+#               impact K's impact phase (its start to the weight's lift) or settling phase
+#               (the lift to its end) in the reference run; the stopped run must have
+#               stopped inside that phase.
+# MODE sigterm  the same, stopped by SIGTERM once the log matches -DWAIT_REGEX (default:
+#               the first progress line).
+# MODE impact_checkpoint (impact sequences): the reference run must leave
+#               checkpoint-impact-K.h5 for each of its impacts; restarted from
+#               checkpoint-impact-1.h5 in another folder it must give the reference's
+#               outputs (and leave the reference's folder alone); its last impact's
+#               checkpoint, with nothing left to run, must be refused (exit 1).
 # MODE sigkill  with 'Checkpoint interval', killed by SIGKILL once a checkpoint is in the
 #               log; restarted from out.partial/checkpoint.h5 (the killed run's folder,
 #               which the restart turns into out.failed).
-# MODE corrupt  (-DCASE=truncated|not_hdf5|not_ours|other_scene|format_version|other_mesh
-#               -DTAMPER=<checkpoint_tamper>): a damaged checkpoint must be refused with
-#               exit 1, one line naming the file and the problem, and nothing written.
+# MODE corrupt  (-DCASE=truncated|not_hdf5|not_ours|other_scene|format_version|other_mesh|
+#               other_sequence -DTAMPER=<checkpoint_tamper>): a damaged checkpoint, or one
+#               of the scene with a third impact added (other_sequence), must be refused
+#               with exit 1, one line naming the file and the problem, and nothing written.
 cmake_policy(SET CMP0057 NEW) # if(... IN_LIST ...)
 include(${CMAKE_CURRENT_LIST_DIR}/test_helpers.cmake)
-rc_require(RC_FDEM WORK_DIR SCENE_DIR MODE)
+rc_require(RC_FDEM WORK_DIR MODE)
+if(NOT DEFINED SCENE)
+  rc_require(SCENE_DIR)
+  set(SCENE "${SCENE_DIR}/scene.prm")
+endif()
 
 rc_fresh_dir("${WORK_DIR}")
-rc_copy_scene_folder("${SCENE_DIR}/scene.prm" "${WORK_DIR}/input" scene_copy)
+rc_copy_scene_folder("${SCENE}" "${WORK_DIR}/input" scene_copy)
+get_filename_component(scene_name "${scene_copy}" NAME)
+
+# rc_scene_into(RUN_DIR): the scene and the fragments beside it, into RUN_DIR.
+function(rc_scene_into run_dir)
+  file(COPY "${WORK_DIR}/input/" DESTINATION "${run_dir}")
+endfunction()
 
 # The comparable content of an output file (as in check_determinism.cmake).
 function(rc_comparable file out)
@@ -93,9 +116,11 @@ function(rc_background run_dir wait_regex signal)
 endfunction()
 
 function(rc_restart_and_compare run_dir checkpoint threads)
-  rc_run(r "${run_dir}" --threads ${threads} --restart ${checkpoint} scene.prm)
+  rc_run(r "${run_dir}" --threads ${threads} --restart ${checkpoint} ${scene_name})
   rc_expect_status(r 0)
-  rc_expect_match("stdout of the restarted run" "${r_stdout}" "restarted from [^\n]*checkpoint.h5")
+  get_filename_component(checkpoint_name "${checkpoint}" NAME)
+  string(REPLACE "." "\\." checkpoint_regex "${checkpoint_name}")
+  rc_expect_match("stdout of the restarted run" "${r_stdout}" "restarted from [^\n]*${checkpoint_regex}")
   foreach(gone out.failed out.partial out.lock)
     if(EXISTS "${run_dir}/${gone}")
       message(FATAL_ERROR "the restarted run left ${gone} behind")
@@ -107,33 +132,87 @@ endfunction()
 function(rc_reference)
   set(ref "${WORK_DIR}/reference")
   rc_fresh_dir("${ref}")
-  file(COPY "${scene_copy}" DESTINATION "${ref}")
-  rc_run(r "${ref}" --threads 1 scene.prm)
+  rc_scene_into("${ref}")
+  rc_run(r "${ref}" --threads 1 ${scene_name})
   rc_expect_status(r 0)
+endfunction()
+
+# rc_stop_step(SPEC OUT): the step for --stop-after-steps of a stop SPEC (see MODE stop);
+# OUT_first and OUT_last: the bounds of the phase the stop must fall in (a number: none).
+function(rc_stop_step spec out)
+  if(spec MATCHES "^[0-9]+$")
+    set(${out} ${spec} PARENT_SCOPE)
+    set(${out}_first "" PARENT_SCOPE)
+    return()
+  endif()
+  if(NOT spec MATCHES "^(impact|settling):([0-9]+)$")
+    message(FATAL_ERROR "STOP_AFTER: '${spec}' is no step count, impact:K or settling:K")
+  endif()
+  set(phase ${CMAKE_MATCH_1})
+  set(k ${CMAKE_MATCH_2})
+  math(EXPR index "${k} - 1")
+  file(READ "${WORK_DIR}/reference/out/summary.json" summary)
+  string(JSON start GET "${summary}" stages ${index} start_step)
+  string(JSON end GET "${summary}" stages ${index} end_step)
+  file(READ "${WORK_DIR}/reference/out/log.txt" log)
+  if(NOT log MATCHES "impact ${k}: weight lifted away at t = [^,]*, step ([0-9]+)")
+    message(FATAL_ERROR "the reference's log does not say when impact ${k}'s weight was lifted:\n${log}")
+  endif()
+  set(lift ${CMAKE_MATCH_1})
+  if(phase STREQUAL "impact")
+    set(first ${start})
+    set(last ${lift})
+  else()
+    set(first ${lift})
+    set(last ${end})
+  endif()
+  math(EXPR middle "(${first} + ${last}) / 2")
+  message(STATUS "stop ${spec}: the ${phase} phase of impact ${k} runs from step ${first} to ${last}; stop after ${middle}")
+  set(${out} ${middle} PARENT_SCOPE)
+  set(${out}_first ${first} PARENT_SCOPE)
+  set(${out}_last ${last} PARENT_SCOPE)
 endfunction()
 
 if(MODE STREQUAL "stop")
   rc_require(THREADS STOP_AFTER)
   rc_reference()
   string(REPLACE "|" ";" thread_counts "${THREADS}")
+  string(REPLACE "|" ";" stops "${STOP_AFTER}")
   foreach(n ${thread_counts})
-    set(run_dir "${WORK_DIR}/threads-${n}")
-    rc_fresh_dir("${run_dir}")
-    file(COPY "${scene_copy}" DESTINATION "${run_dir}")
-    rc_run(r "${run_dir}" --threads ${n} --stop-after-steps ${STOP_AFTER} scene.prm)
-    rc_expect_status(r 4)
-    rc_expect_match("stderr of the stopped run" "${r_stderr}" "interrupted at t = .* the checkpoint is out.failed/checkpoint.h5")
-    rc_expect_interrupted("${run_dir}" out.failed)
-    file(READ "${run_dir}/out.failed/summary.json" summary)
-    rc_expect_match("summary.json of the stopped run" "${summary}" "\"status\": \"interrupted\"")
-    rc_restart_and_compare("${run_dir}" out.failed/checkpoint.h5 ${n})
+    foreach(stop ${stops})
+      rc_stop_step("${stop}" step)
+      string(REPLACE ":" "-" stop_label "${stop}")
+      set(run_dir "${WORK_DIR}/threads-${n}-stop-${stop_label}")
+      rc_fresh_dir("${run_dir}")
+      rc_scene_into("${run_dir}")
+      rc_run(r "${run_dir}" --threads ${n} --stop-after-steps ${step} ${scene_name})
+      rc_expect_status(r 4)
+      rc_expect_match("stderr of the stopped run" "${r_stderr}" "interrupted at t = .* the checkpoint is out.failed/checkpoint.h5")
+      rc_expect_interrupted("${run_dir}" out.failed)
+      file(READ "${run_dir}/out.failed/summary.json" summary)
+      rc_expect_match("summary.json of the stopped run" "${summary}" "\"status\": \"interrupted\"")
+      if(NOT step_first STREQUAL "")
+        # a stop past its phase would test another state than the one asked for
+        rc_expect_match("stdout of the stopped run" "${r_stdout}" "interrupted at t = [^,]*, step ([0-9]+);")
+        string(REGEX MATCH "interrupted at t = [^,]*, step ([0-9]+);" line "${r_stdout}")
+        set(stopped ${CMAKE_MATCH_1})
+        if(stopped LESS_EQUAL step_first OR stopped GREATER_EQUAL step_last)
+          message(FATAL_ERROR "the run stopped at step ${stopped}, not inside ${stop} (steps ${step_first} to ${step_last})")
+        endif()
+        message(STATUS "stopped at step ${stopped}, inside ${stop}")
+      endif()
+      rc_restart_and_compare("${run_dir}" out.failed/checkpoint.h5 ${n})
+    endforeach()
   endforeach()
 elseif(MODE STREQUAL "sigterm")
+  if(NOT DEFINED WAIT_REGEX)
+    set(WAIT_REGEX "progress: ")
+  endif()
   rc_reference()
   set(run_dir "${WORK_DIR}/run")
   rc_fresh_dir("${run_dir}")
-  file(COPY "${scene_copy}" DESTINATION "${run_dir}")
-  rc_background("${run_dir}" "progress: " TERM --threads 2 --progress 0 scene.prm)
+  rc_scene_into("${run_dir}")
+  rc_background("${run_dir}" "${WAIT_REGEX}" TERM --threads 2 --progress 0 ${scene_name})
   if(NOT bg_status EQUAL 4)
     message(FATAL_ERROR "expected exit status 4 (interrupted), got '${bg_status}' (a run that "
                         "ended before the signal proves nothing)\n${bg_stdout}\n${bg_stderr}")
@@ -141,14 +220,43 @@ elseif(MODE STREQUAL "sigterm")
   rc_expect_match("stdout of the stopped run" "${bg_stdout}" "interrupted by signal 15 at t = ")
   rc_expect_interrupted("${run_dir}" out.failed)
   rc_restart_and_compare("${run_dir}" out.failed/checkpoint.h5 2)
+elseif(MODE STREQUAL "impact_checkpoint")
+  rc_reference()
+  set(ref "${WORK_DIR}/reference")
+  file(READ "${ref}/out/summary.json" summary)
+  string(JSON n_impacts LENGTH "${summary}" stages)
+  foreach(k RANGE 1 ${n_impacts})
+    if(NOT EXISTS "${ref}/out/checkpoint-impact-${k}.h5")
+      message(FATAL_ERROR "the run left no out/checkpoint-impact-${k}.h5 (it ran ${n_impacts} impacts)")
+    endif()
+  endforeach()
+  file(SIZE "${ref}/out/checkpoint-impact-1.h5" size)
+  message(STATUS "checkpoint-impact-1.h5: ${size} bytes")
+  rc_snapshot("${ref}" reference_before)
+  set(run_dir "${WORK_DIR}/run")
+  rc_fresh_dir("${run_dir}")
+  rc_scene_into("${run_dir}")
+  rc_restart_and_compare("${run_dir}" "${ref}/out/checkpoint-impact-1.h5" 2)
+  rc_expect_unchanged("${ref}" "${reference_before}" "the folder of the checkpoint restarted from")
+  foreach(k RANGE 1 ${n_impacts}) # the earlier one carried on, the later ones written anew
+    if(NOT EXISTS "${run_dir}/out/checkpoint-impact-${k}.h5")
+      message(FATAL_ERROR "the restarted run's out/ has no checkpoint-impact-${k}.h5")
+    endif()
+  endforeach()
+  # the last impact's checkpoint: the sequence had ended, nothing to continue
+  rc_run(r "${run_dir}" --threads 1 --restart out/checkpoint-impact-${n_impacts}.h5 ${scene_name})
+  rc_expect_status(r 1)
+  rc_expect_match("stderr" "${r_stderr}"
+                  "^rc_fdem: error in out/checkpoint-impact-${n_impacts}\\.h5: the impact sequence had ended at this checkpoint \\(all ${n_impacts} impacts\\): nothing is left to continue\n$")
 elseif(MODE STREQUAL "sigkill")
   rc_reference()
   set(run_dir "${WORK_DIR}/run")
   rc_fresh_dir("${run_dir}")
+  rc_scene_into("${run_dir}")
   file(READ "${scene_copy}" text)
   string(REPLACE "subsection Output\n" "subsection Output\n  set Checkpoint interval = 5e-5\n" text "${text}")
-  file(WRITE "${run_dir}/scene.prm" "${text}")
-  rc_background("${run_dir}" "checkpoint at" KILL --threads 1 scene.prm)
+  file(WRITE "${run_dir}/${scene_name}" "${text}")
+  rc_background("${run_dir}" "checkpoint at" KILL --threads 1 ${scene_name})
   if(NOT bg_status EQUAL 137)
     message(FATAL_ERROR "expected the run to be killed (137), got '${bg_status}'\n${bg_stdout}\n${bg_stderr}")
   endif()
@@ -160,10 +268,11 @@ elseif(MODE STREQUAL "corrupt")
   rc_require(CASE TAMPER)
   set(run_dir "${WORK_DIR}/run")
   rc_fresh_dir("${run_dir}")
-  file(COPY "${scene_copy}" DESTINATION "${run_dir}")
-  rc_run(r "${run_dir}" --threads 1 --stop-after-steps 40 scene.prm)
+  rc_scene_into("${run_dir}")
+  rc_run(r "${run_dir}" --threads 1 --stop-after-steps 40 ${scene_name})
   rc_expect_status(r 4)
   set(bad "${run_dir}/out.failed/checkpoint.h5")
+  set(restart_scene ${scene_name}) # the scene given to the restart
   if(CASE STREQUAL "truncated")
     file(SIZE "${bad}" size)
     math(EXPR half "${size} / 2")
@@ -197,14 +306,31 @@ elseif(MODE STREQUAL "corrupt")
     execute_process(COMMAND ${CMAKE_COMMAND} -E copy "${other_dir}/out.failed/checkpoint.h5" "${bad}"
                     RESULT_VARIABLE t)
     set(problem "a checkpoint of another scene: scene 'restart' with parameters other than those of 'scene.prm'")
+  elseif(CASE STREQUAL "other_sequence")
+    # the same scene with a third impact: a sequence continues only with its own impacts
+    file(READ "${scene_copy}" text)
+    if(NOT text MATCHES "\nsubsection Impact 2\n" OR text MATCHES "\nsubsection Impact 3\n")
+      message(FATAL_ERROR "the scene must run exactly two impacts")
+    endif()
+    set(restart_scene "three_impacts.prm")
+    set(other_scene_text "${text}\nsubsection Impact 3\n  set Drop-weight mass = 5\n  set Speed = 4\n"
+                         "  set Starting gap = 0.001\n  set Maximum duration = 0.005\nend\n")
+    file(STRINGS "${scene_copy}" name_line REGEX "^set Name *= ")
+    string(REGEX REPLACE "^set Name *= *" "" scene_title "${name_line}")
+    string(CONCAT problem "a checkpoint of another impact sequence: scene '${scene_title}' ran 2 impacts, "
+                  "'${restart_scene}' has 3 impacts \\(a restart continues the checkpoint's own impacts\\)\n")
   else()
     message(FATAL_ERROR "unknown CASE '${CASE}'")
   endif()
   if(DEFINED t AND NOT t EQUAL 0)
     message(FATAL_ERROR "checkpoint_tamper failed: ${t}")
   endif()
+  if(DEFINED other_scene_text)
+    string(CONCAT other_scene_text ${other_scene_text})
+    file(WRITE "${run_dir}/${restart_scene}" "${other_scene_text}")
+  endif()
   rc_snapshot("${run_dir}" before)
-  rc_run(r "${run_dir}" --threads 1 --restart out.failed/checkpoint.h5 scene.prm)
+  rc_run(r "${run_dir}" --threads 1 --restart out.failed/checkpoint.h5 ${restart_scene})
   rc_expect_status(r 1)
   rc_expect_match("stderr" "${r_stderr}" "^rc_fdem: error in out.failed/checkpoint.h5: ${problem}")
   string(REGEX MATCHALL "\n" lines "${r_stderr}")

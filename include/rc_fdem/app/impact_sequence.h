@@ -2,6 +2,7 @@
 
 #include <rc_fdem/app/model.h>
 #include <rc_fdem/app/scene.h>
+#include <rc_fdem/checkpoint/stateful.h>
 #include <rc_fdem/energy/energy_ledger.h>
 #include <rc_fdem/loading/settling_damping.h>
 
@@ -49,8 +50,12 @@ namespace rc_fdem::app
    * switches on the stage's settling damping, and ends the stage by its criterion;
    * then it places the next weight. Lifting and placing change the model's energy:
    * that work is the ledger term weight_handling; the damping's is settling.
+   *
+   * Its state (stage, phase, the open stage's running figures, the finished stages,
+   * the damping, the weight's masses) goes into a checkpoint as the NamedState
+   * 'impact_sequence', so that a restarted sequence continues bit for bit.
    */
-  class ImpactSequence
+  class ImpactSequence : public checkpoint::Stateful
   {
   public:
     ImpactSequence(const Scene &scene, Model &model, double dt);
@@ -86,6 +91,13 @@ namespace rc_fdem::app
       return just_ended;
     }
 
+    /** The impact (from 1) whose weight the last after_step() lifted away; 0: none. */
+    unsigned int
+    weight_lifted_in() const
+    {
+      return lifted_in;
+    }
+
     /** Records the open stage as ending now (the run stopped: end time or failure). */
     void
     close_open_stage(const ExplicitSolver *solver, const std::string &reason, double wall_time);
@@ -100,6 +112,21 @@ namespace rc_fdem::app
     {
       return stage;
     }
+    /** The last stage has ended: there is nothing left to run. */
+    bool
+    all_done() const
+    {
+      return done;
+    }
+
+    /** Group of the sequence's state in a checkpoint (under extra/). */
+    static constexpr const char *checkpoint_name = "impact_sequence";
+
+    void
+    save(checkpoint::CheckpointWriter &file, const std::string &prefix) const override;
+    /** Throws CheckpointError if the stored sequence is not this scene's. */
+    void
+    load(const checkpoint::CheckpointReader &file, const std::string &prefix) override;
 
     /** One line per ended stage for the log. */
     std::string
@@ -140,10 +167,12 @@ namespace rc_fdem::app
     double                    weight_handling = 0.0, energy_scale = 0.0;
 
     unsigned int stage = 0; // index of the running stage
+    unsigned int lifted_in = 0; // see weight_lifted_in()
     Phase        phase = Phase::impact;
     bool         struck = false, just_ended = false, done = false;
     double       rest_since = -1.0;
     double       settling_at_start = 0.0, wall_at_start = 0.0;
+    double       last_wall_time = 0.0; // of the last after_step(), for the open stage's wall time
     StageResult  open;
     std::vector<StageResult> finished;
   };

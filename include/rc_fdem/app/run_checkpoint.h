@@ -46,17 +46,29 @@ namespace rc_fdem::app
   std::uint64_t
   scene_hash(const Scene &scene);
 
+  /**
+   * The same without the impact sequence's entries ('Impact <k>/', 'Impact sequence/'):
+   * equal for two scenes that differ in their impacts only.
+   */
+  std::uint64_t
+  scene_hash_without_impacts(const Scene &scene);
+
+  /** `checkpoint-impact-K.h5`: the state when impact K (from 1) of a sequence ended. */
+  std::string
+  impact_checkpoint_file_name(unsigned int impact);
+
   /** Hash of the node, triangle and joint counts and the reference coordinates. */
   std::uint64_t
   mesh_hash(const Model &model);
 
   /**
-   * Writes `<folder>/checkpoint.h5` through `checkpoint.h5.tmp` and a rename, so the
-   * previous checkpoint stays whole until the new one is. Returns its size in bytes.
+   * Writes `<folder>/<file_name>` (checkpoint.h5, or an impact's checkpoint) through
+   * `<file_name>.tmp` and a rename, so the previous checkpoint stays whole until the
+   * new one is. Returns its size in bytes.
    */
   std::uintmax_t
-  write_checkpoint(const std::string &folder, const Scene &scene, const Model &model,
-                   const ExplicitSolver &solver, const LoopState &loop,
+  write_checkpoint(const std::string &folder, const std::string &file_name, const Scene &scene,
+                   const Model &model, const ExplicitSolver &solver, const LoopState &loop,
                    const std::vector<NamedState> &extra = {});
 
   /** A checkpoint opened for a restart, its header checked against the scene and mesh. */
@@ -71,6 +83,9 @@ namespace rc_fdem::app
     void
     load(Model &model, ExplicitSolver &solver, LoopState &loop,
          const std::vector<NamedState> &extra = {}) const;
+    /** Loads the named parts only (to check them before the run writes anything). */
+    void
+    load_extra(const std::vector<NamedState> &extra) const;
 
     const std::string &
     file() const

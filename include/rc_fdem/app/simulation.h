@@ -7,6 +7,7 @@
 #include <rc_fdem/output/output_directory.h>
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -104,6 +105,9 @@ namespace rc_fdem::app
     Model                   the_model;
     double                  dt;
     double                  progress_interval = 5.0;
+    // scenes with 'Impact <k>' subsections: made with the model, as its first drop-weight
+    // is part of the initial state (and of the mesh a checkpoint is checked against)
+    std::optional<ImpactSequence> sequence;
     std::unique_ptr<Checkpoint> restart;              // none: start from the scene
     bool                        restart_in_staging = false; // checkpoint of a killed run
     unsigned long               stop_after_steps   = 0;     // 0: no test stop
