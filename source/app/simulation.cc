@@ -467,6 +467,7 @@ namespace rc_fdem::app
         output::ProgressMeter progress(n_steps, dt, progress_interval);
         try
         {
+        std::string impact_checkpoint; // to write at the end of this step: an impact ended
         for (unsigned long s = solver.n_steps(); s < n_steps; ++s)
           {
             const bool history_step = s % history_every == 0 || s + 1 == n_steps;
@@ -539,7 +540,7 @@ namespace rc_fdem::app
                     if (!all_done)
                       {
                         write_vtu(solver.time());
-                        save_checkpoint(speed_bound, impact_checkpoint_file_name(sequence->results().size()));
+                        impact_checkpoint = impact_checkpoint_file_name(sequence->results().size());
                       }
                   }
                 if (all_done)
@@ -549,6 +550,12 @@ namespace rc_fdem::app
               write_vtu(solver.time());
             if (progress.due(s + 1) && s + 1 != n_steps)
               log.print(progress.line(s + 1, solver.time()));
+            // after this step's outputs, as a restart from it goes on with the next step
+            if (!impact_checkpoint.empty())
+              {
+                save_checkpoint(speed_bound, impact_checkpoint);
+                impact_checkpoint.clear();
+              }
             if (s + 1 == n_steps)
               break;
             if (checkpoint_every > 0 && (s + 1) % checkpoint_every == 0)
