@@ -331,7 +331,8 @@ foreach(case truncated not_hdf5 not_ours format_version other_scene other_mesh)
 endforeach()
 # An impact sequence (tests/scenes/impact_sequence/two_impacts.prm) continues bit for bit:
 # stopped in the middle of its second impact and of its first settling stage, on 1 and 2
-# threads; by SIGTERM once the first impact has ended; restarted from the
+# threads; by SIGTERM once the first impact has ended; by SIGKILL then (restarted from the
+# last 'Checkpoint interval' checkpoint); restarted from the
 # checkpoint-impact-1.h5 of a finished run (whose last impact's checkpoint, with nothing
 # left, is refused); a checkpoint given to the scene with a third impact is refused.
 set(RC_TWO_IMPACTS ${RC_APP_SCENES}/impact_sequence/two_impacts.prm)
@@ -339,6 +340,8 @@ rc_app_test(restart.sequence_stop "restart;sequence" check_restart.cmake -DSCENE
             -DMODE=stop "-DTHREADS=1|2" "-DSTOP_AFTER=impact:2|settling:1")
 rc_app_test(restart.sequence_sigterm "restart;sequence" check_restart.cmake -DSCENE=${RC_TWO_IMPACTS}
             -DMODE=sigterm "-DWAIT_REGEX=impact 1 \\(")
+rc_app_test(restart.sequence_sigkill "restart;sequence" check_restart.cmake -DSCENE=${RC_TWO_IMPACTS}
+            -DMODE=sigkill -DCHECKPOINT_INTERVAL=1e-3 "-DWAIT_REGEX=impact 1 \\(")
 rc_app_test(restart.sequence_impact_checkpoint "restart;sequence" check_restart.cmake
             -DSCENE=${RC_TWO_IMPACTS} -DMODE=impact_checkpoint)
 rc_app_test(restart.sequence_other_impacts "restart;sequence" check_restart.cmake

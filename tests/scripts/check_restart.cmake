@@ -19,9 +19,10 @@
 #               checkpoint-impact-1.h5 in another folder it must give the reference's
 #               outputs (and leave the reference's folder alone); its last impact's
 #               checkpoint, with nothing left to run, must be refused (exit 1).
-# MODE sigkill  with 'Checkpoint interval', killed by SIGKILL once a checkpoint is in the
-#               log; restarted from out.partial/checkpoint.h5 (the killed run's folder,
-#               which the restart turns into out.failed).
+# MODE sigkill  with 'Checkpoint interval' (-DCHECKPOINT_INTERVAL, default 5e-5 s), killed
+#               by SIGKILL once the log matches -DWAIT_REGEX (default: a checkpoint is
+#               written); restarted from out.partial/checkpoint.h5 (the killed run's
+#               folder, which the restart turns into out.failed).
 # MODE corrupt  (-DCASE=truncated|not_hdf5|not_ours|other_scene|format_version|other_mesh|
 #               other_sequence -DTAMPER=<checkpoint_tamper>): a damaged checkpoint, or one
 #               of the scene with a third impact added (other_sequence), must be refused
@@ -252,11 +253,17 @@ elseif(MODE STREQUAL "sigkill")
   rc_reference()
   set(run_dir "${WORK_DIR}/run")
   rc_fresh_dir("${run_dir}")
+  if(NOT DEFINED WAIT_REGEX)
+    set(WAIT_REGEX "checkpoint at")
+  endif()
+  if(NOT DEFINED CHECKPOINT_INTERVAL)
+    set(CHECKPOINT_INTERVAL 5e-5)
+  endif()
   rc_scene_into("${run_dir}")
   file(READ "${scene_copy}" text)
-  string(REPLACE "subsection Output\n" "subsection Output\n  set Checkpoint interval = 5e-5\n" text "${text}")
+  string(REPLACE "subsection Output\n" "subsection Output\n  set Checkpoint interval = ${CHECKPOINT_INTERVAL}\n" text "${text}")
   file(WRITE "${run_dir}/${scene_name}" "${text}")
-  rc_background("${run_dir}" "checkpoint at" KILL --threads 1 ${scene_name})
+  rc_background("${run_dir}" "${WAIT_REGEX}" KILL --threads 1 ${scene_name})
   if(NOT bg_status EQUAL 137)
     message(FATAL_ERROR "expected the run to be killed (137), got '${bg_status}'\n${bg_stdout}\n${bg_stderr}")
   endif()
