@@ -54,7 +54,7 @@ function(rc_run prefix workdir)
                   RESULT_VARIABLE status
                   OUTPUT_VARIABLE out
                   ERROR_VARIABLE err
-                  TIMEOUT 60)
+                  TIMEOUT 600) # (ctest's per-test TIMEOUT is the real limit; a loaded machine is slow)
   string(REPLACE ";" " " shown "${ARGN}")
   message(STATUS "ran: rc_fdem ${shown}  (in ${workdir}) -> exit status ${status}")
   set(${prefix}_status "${status}" PARENT_SCOPE)
