@@ -97,6 +97,12 @@ namespace rc_fdem::app
       prm.declare_entry("Checkpoint interval", "0", Patterns::Double(0.0),
                         "Time between checkpoints (checkpoint.h5 in the output folder) [s]; 0: "
                         "only at the end of the run and on SIGINT/SIGTERM.");
+      prm.declare_entry("Crack pictures", "true", Patterns::Bool(),
+                        "At the end of a finished run, draw the crack pattern after each impact "
+                        "and the midspan deflection and impact force against time into "
+                        "<Directory>/pictures/ (scripts/crack_pictures.py; needs /usr/bin/python3 "
+                        "with python3-matplotlib, else the command is printed; its failure never "
+                        "fails the run).");
       prm.leave_subsection();
     }
 
@@ -500,6 +506,7 @@ namespace rc_fdem::app
     scene.output.vtu_interval     = prm.get_double("VTU interval");
     scene.output.history_interval = prm.get_double("History interval");
     scene.output.checkpoint_interval = prm.get_double("Checkpoint interval");
+    scene.output.crack_pictures      = prm.get_bool("Crack pictures");
     if (scene.output.directory.empty())
       scene.output.directory = "output/" + scene.name;
     prm.leave_subsection();

@@ -4,6 +4,7 @@
 #include <rc_fdem/base/input_error.h>
 #include <rc_fdem/checkpoint/stop_request.h>
 #include <rc_fdem/output/bar_vtu_writer.h>
+#include <rc_fdem/output/crack_pictures.h>
 #include <rc_fdem/output/history_writer.h>
 #include <rc_fdem/output/joint_vtu_writer.h>
 #include <rc_fdem/output/output_directory.h>
@@ -114,6 +115,29 @@ namespace rc_fdem::app
         else
           out += c;
       return out;
+    }
+
+    // What the crack pictures plot: the midspan probe (of the impact sequence, else the
+    // first y-displacement probe) and the drop-weight; empty names: the script guesses.
+    output::CrackPictureRequest
+    crack_picture_request(const Scene &scene, const std::string &run_folder,
+                          const std::string &final_folder)
+    {
+      output::CrackPictureRequest request{run_folder, final_folder, scene.impacts.midspan_probe, ""};
+      if (request.deflection_probe.empty())
+        for (const auto &p : scene.probes)
+          if (p.quantity == output::Probe::Quantity::displacement && p.component == 1)
+            {
+              request.deflection_probe = p.name;
+              break;
+            }
+      for (const auto &b : scene.bodies)
+        if (b.role == BodyRole::drop_weight)
+          {
+            request.drop_weight = b.name;
+            break;
+          }
+      return request;
     }
 
     // summary.json's "stages": the figures of each impact (doc/impact_sequences.md)
@@ -615,6 +639,10 @@ namespace rc_fdem::app
             tail << "\n  " << line;
         tail << "\n  output in " << folder.final_path();
         log.print(tail.str());
+        // in the staging folder: the run folder appears complete, pictures included
+        if (scene.output.crack_pictures)
+          log.print(output::make_crack_pictures(
+            crack_picture_request(scene, folder.path(), folder.final_path())));
         folder.commit();
         summary.output_folder   = folder.final_path();
         summary.checkpoint_file = folder.final_path() + "/" + checkpoint_file_name;

@@ -1,4 +1,5 @@
 #include <rc_fdem/base/input_error.h>
+#include <rc_fdem/output/crack_pictures.h>
 #include <rc_fdem/output/output_directory.h>
 
 #include <algorithm>
@@ -83,10 +84,12 @@ namespace rc_fdem::output
 
     /**
      * Why rc_fdem may not delete or replace what stands at `p`: empty if nothing is
-     * there or it is a folder of ours holding only files it wrote.
+     * there or it is a folder of ours holding only files it wrote, and perhaps (in a run
+     * folder, `with_pictures`) the pictures/ folder of scripts/crack_pictures.py, itself
+     * a folder of ours with its own marker.
      */
     std::string
-    why_not_ours(const fs::path &p)
+    why_not_ours(const fs::path &p, const bool with_pictures = true)
     {
       std::error_code ec;
       const auto      status = fs::symlink_status(p, ec);
@@ -115,6 +118,12 @@ namespace rc_fdem::output
           if (file == OutputDirectory::marker_name)
             continue;
           const bool regular = fs::is_regular_file(e.symlink_status(ec));
+          if (with_pictures && file == pictures_folder && fs::is_directory(e.symlink_status(ec)))
+            {
+              if (const std::string why = why_not_ours(e.path(), false); !why.empty())
+                return why;
+              continue;
+            }
           if (!regular || (has_list && listed.count(file) == 0))
             return name + " holds '" + file + "', which rc_fdem did not write";
         }
@@ -123,21 +132,24 @@ namespace rc_fdem::output
       return "";
     }
 
-    // Removes a folder of ours file by file (never recursively): whatever appeared in
-    // it meanwhile keeps it from being removed.
+    // Removes a folder of ours file by file (never recursively, but for its pictures/
+    // folder of ours): whatever appeared in it meanwhile keeps it from being removed.
     void
-    remove_our_folder(const fs::path &p)
+    remove_our_folder(const fs::path &p, const bool with_pictures = true)
     {
       if (!fs::exists(fs::symlink_status(p)))
         return;
-      if (const std::string why = why_not_ours(p); !why.empty())
+      if (const std::string why = why_not_ours(p, with_pictures); !why.empty())
         throw std::runtime_error("will not remove " + why);
       std::vector<fs::path> files;
       for (const auto &e : fs::directory_iterator(p))
         if (e.path().filename() != OutputDirectory::marker_name)
           files.push_back(e.path());
       for (const auto &f : files)
-        fs::remove(f);
+        if (with_pictures && f.filename() == pictures_folder && fs::is_directory(fs::symlink_status(f)))
+          remove_our_folder(f, false);
+        else
+          fs::remove(f);
       fs::remove(p / OutputDirectory::marker_name);
       fs::remove(p); // an empty folder only
     }

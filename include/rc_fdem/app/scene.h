@@ -71,6 +71,7 @@ namespace rc_fdem::app
     double      vtu_interval     = 0.0;   // s; 0: first and last state only
     double      history_interval = 0.0;   // s; 0: every 100 steps
     double      checkpoint_interval = 0.0; // s; 0: a checkpoint at the end (and on a stop) only
+    bool        crack_pictures   = true;  // scripts/crack_pictures.py at the end of a finished run
   };
 
   /**
