@@ -402,8 +402,10 @@ def impact_force(history, drop_weight):
     return total if found else None
 
 
-def draw_time_curves(path, history, impacts, deflection_probe, drop_weight):
-    """Midspan deflection and impact force against time, one panel per impact."""
+def draw_time_curves(path, history, impacts, deflection_probe, drop_weight, stages):
+    """Midspan deflection and impact force against time, one panel per impact; a
+    sequence's panels name the peaks of summary.json (taken every step, while the curves
+    are sampled at the history rows)."""
     time = history["time_s"]
     deflection = history.get(deflection_probe) if deflection_probe else None
     force = impact_force(history, drop_weight)
@@ -425,7 +427,12 @@ def draw_time_curves(path, history, impacts, deflection_probe, drop_weight):
                                 label=f"impact force (contact on '{drop_weight}')")
         right.set_ylabel("impact force [kN]")
         ax.set_xlabel("time since the impact began [ms]" if stage is not None else "time [ms]")
-        ax.set_title(label[0].upper() + label[1:])
+        title = label[0].upper() + label[1:]
+        peaks = next((st for st in stages if st.get("stage") == stage), None)
+        if peaks is not None:
+            title += (f": peaks (every step) {peaks['peak_midspan_displacement_mm']:.3g} mm, "
+                      f"{peaks['peak_impact_force_kN']:.4g} kN")
+        ax.set_title(title, fontsize=10)
         ax.grid(True, alpha=0.3)
         if lines:
             ax.legend(handles=lines, loc="upper right", fontsize=8)
@@ -508,7 +515,8 @@ def main():
         n = draw_crack_picture(os.path.join(pictures, name), folder, title, triangle_file, joint_file,
                                bar_file, args.magnification)
         print(f"crack_pictures: {os.path.join(pictures, name)} ({n} broken joints)")
-    draw_time_curves(os.path.join(pictures, names[-1]), history, impacts, probe, weight)
+    draw_time_curves(os.path.join(pictures, names[-1]), history, impacts, probe, weight,
+                     summary.get("stages") or [])
     print(f"crack_pictures: {os.path.join(pictures, names[-1])}")
     # files of an earlier call that this one did not make again (fewer impacts)
     for stale in listed_before - set(names):

@@ -329,3 +329,21 @@ foreach(case truncated not_hdf5 not_ours format_version other_scene other_mesh)
               -DSCENE_DIR=${RC_APP_SCENES}/restart -DMODE=corrupt -DCASE=${case}
               -DTAMPER=$<TARGET_FILE:checkpoint_tamper>)
 endforeach()
+
+# ------------------------------------------------------------------ pictures
+# The crack pictures (scripts/crack_pictures.py, doc/output.md), driven by
+# tests/scripts/check_crack_pictures.py with the system python (which runs the script at
+# the end of a run); the tests that need matplotlib are skipped (exit 77) without it.
+if(EXISTS /usr/bin/python3)
+  foreach(mode crack_pattern sequence off without_python refuse)
+    add_test(NAME app.pictures.${mode}
+             COMMAND /usr/bin/python3 ${RC_APP_SCRIPTS}/check_crack_pictures.py ${mode}
+                     --rc-fdem $<TARGET_FILE:rc_fdem> --work ${RC_APP_WORK}/pictures.${mode}
+                     --scenes ${RC_APP_SCENES} --script ${CMAKE_SOURCE_DIR}/scripts/crack_pictures.py)
+    set_tests_properties(app.pictures.${mode} PROPERTIES LABELS "pictures" TIMEOUT 300
+                         SKIP_RETURN_CODE 77 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+  endforeach()
+  set_tests_properties(app.pictures.crack_pattern app.pictures.sequence PROPERTIES PROCESSORS 2)
+else()
+  message(STATUS "no /usr/bin/python3: the app.pictures tests are left out")
+endif()
