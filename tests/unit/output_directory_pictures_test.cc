@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace
 {
-  const fs::path work = fs::absolute("output_directory_pictures_test");
+  const fs::path work = fs::absolute("output_directory_pictures_scratch"); // not the program's own name
   const std::string scene = (work / "scene.prm").string();
   const fs::path run_folder = work / "out";
 
