@@ -84,12 +84,12 @@ namespace rc_fdem::output
 
     /**
      * Why rc_fdem may not delete or replace what stands at `p`: empty if nothing is
-     * there or it is a folder of ours holding only files it wrote, and perhaps (in a run
-     * folder, `with_pictures`) the pictures/ folder of scripts/crack_pictures.py, itself
-     * a folder of ours with its own marker.
+     * there or it is a folder of ours holding only files it wrote, and perhaps the
+     * pictures/ folder of scripts/crack_pictures.py, itself a folder of ours with its own
+     * marker and list (`is_pictures`: `p` is such a folder, which holds no folder).
      */
     std::string
-    why_not_ours(const fs::path &p, const bool with_pictures = true)
+    why_not_ours(const fs::path &p, const bool is_pictures = false)
     {
       std::error_code ec;
       const auto      status = fs::symlink_status(p, ec);
@@ -112,15 +112,18 @@ namespace rc_fdem::output
       if (!read_marker(p, listed, has_list))
         return name + " is a folder that rc_fdem did not write (it holds no " +
                OutputDirectory::marker_name + ")";
+      if (is_pictures && !has_list)
+        return name + " is a folder that rc_fdem did not write (its " +
+               OutputDirectory::marker_name + " lists no files)";
       for (const auto &e : fs::directory_iterator(p, ec))
         {
           const std::string file = e.path().filename().string();
           if (file == OutputDirectory::marker_name)
             continue;
           const bool regular = fs::is_regular_file(e.symlink_status(ec));
-          if (with_pictures && file == pictures_folder && fs::is_directory(e.symlink_status(ec)))
+          if (!is_pictures && file == pictures_folder && fs::is_directory(e.symlink_status(ec)))
             {
-              if (const std::string why = why_not_ours(e.path(), false); !why.empty())
+              if (const std::string why = why_not_ours(e.path(), true); !why.empty())
                 return why;
               continue;
             }
@@ -135,19 +138,19 @@ namespace rc_fdem::output
     // Removes a folder of ours file by file (never recursively, but for its pictures/
     // folder of ours): whatever appeared in it meanwhile keeps it from being removed.
     void
-    remove_our_folder(const fs::path &p, const bool with_pictures = true)
+    remove_our_folder(const fs::path &p, const bool is_pictures = false)
     {
       if (!fs::exists(fs::symlink_status(p)))
         return;
-      if (const std::string why = why_not_ours(p, with_pictures); !why.empty())
+      if (const std::string why = why_not_ours(p, is_pictures); !why.empty())
         throw std::runtime_error("will not remove " + why);
       std::vector<fs::path> files;
       for (const auto &e : fs::directory_iterator(p))
         if (e.path().filename() != OutputDirectory::marker_name)
           files.push_back(e.path());
       for (const auto &f : files)
-        if (with_pictures && f.filename() == pictures_folder && fs::is_directory(fs::symlink_status(f)))
-          remove_our_folder(f, false);
+        if (!is_pictures && f.filename() == pictures_folder && fs::is_directory(fs::symlink_status(f)))
+          remove_our_folder(f, true);
         else
           fs::remove(f);
       fs::remove(p / OutputDirectory::marker_name);

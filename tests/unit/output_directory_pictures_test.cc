@@ -1,8 +1,9 @@
 // ctest-labels: io pictures
 // The output folder rule with a pictures/ folder (doc/output.md): a run folder holding the
 // pictures/ folder of scripts/crack_pictures.py (its own marker, only the files it lists)
-// is rc_fdem's and is replaced by the next run; a pictures/ folder without that marker,
-// with a file it does not list, or with a subfolder makes the run folder foreign.
+// is rc_fdem's and is replaced by the next run; a pictures/ folder without that marker (or
+// whose marker lists nothing), with a file it does not list, or with a subfolder makes the
+// run folder foreign.
 #include <rc_fdem/base/input_error.h>
 #include <rc_fdem/output/output_directory.h>
 
@@ -101,4 +102,13 @@ TEST(OutputDirectoryPictures, OnlyAFolderNamedPicturesCounts)
   fs::rename(run_folder / "pictures", run_folder / "figures");
   const std::string why = refusal();
   EXPECT_NE(why.find("figures"), std::string::npos) << why;
+}
+
+TEST(OutputDirectoryPictures, APicturesMarkerWithoutItsListIsForeign)
+{
+  make_run_folder();
+  std::ofstream(run_folder / "pictures" / output::OutputDirectory::marker_name)
+    << "rc_fdem output folder (in progress): ...\n";
+  const std::string why = refusal();
+  EXPECT_NE(why.find("lists no files"), std::string::npos) << why;
 }
