@@ -113,7 +113,8 @@ namespace rc_fdem
         double power = 0.0;
         for (const double p : block_viscous_power)
           power += p;
-        viscous_dissipation += dt * power;
+        // the kick of the first step is half a step long
+        viscous_dissipation += step_input.kick_fraction * dt * power;
       }
     // Moving supports deliver the power R . v with the reaction R = -f of the step.
     if (!moving_constraints.empty())
@@ -208,10 +209,14 @@ namespace rc_fdem
       for (unsigned int i = 0; i < s.n_nodes(); ++i)
         gravity_work += s.mass[i] * (parts.gravity_x * (s.x[i] - parts.reference_x[i]) +
                                      parts.gravity_y * (s.y[i] - parts.reference_y[i]));
-    ledger.viscous = viscous_dissipation; // up to the start of this step
+    const double viscous_before = viscous_dissipation; // of the steps before this one
     previous_vx = s.vx;
     previous_vy = s.vy;
     advance(true);
+    // The kinetic energy below is at v(n), half a kick past v(n - 1/2): half the viscous work of
+    // this step's kick belongs to it (without it the residual is dt P_visc / 2, first order in
+    // dt; doc/verification_stability.md 4). At n = 0 the kinetic energy is v(0)'s: none.
+    ledger.viscous = steps_done == 1 ? viscous_before : 0.5 * (viscous_before + viscous_dissipation);
     if (!fracture_blocks.empty())
       {
         // the concrete pass of this step evaluated x(n): its recoverable energy and

@@ -302,3 +302,32 @@ TEST(ElasticVerification, RunAtTheCriticalStepIsStableAndBeyondItIsNot)
         EXPECT_FALSE(residual < 1.0);
     }
 }
+
+// The ledger's kinetic energy is at v(n), half a kick past v(n - 1/2): half the viscous work of
+// step n belongs to it. Counting only the steps before n leaves a residual of dt P_visc / 2, first
+// order in dt and as large as the viscous power (the settling pile's impact, 3.5e-3 of its energy:
+// doc/verification_stability.md 4). A few strongly damped triangles, stretched from the start:
+// halving dt must divide the largest residual by about 4.
+TEST(ElasticVerification, ViscousWorkIsCountedToSecondOrderInTheTimeStep)
+{
+  auto worst_residual = [](const double safety) {
+    auto m = test_support::model_from_text(
+      "set Name = damped_block\nset Materials = concrete\nset Bodies = block\n"
+      "subsection Model\n set Thickness = 0.05\nend\n"
+      "subsection Material concrete\n set Young's modulus = 30e9\n set Viscous damping = 2e5\nend\n"
+      "subsection Body block\n set Material = concrete\n set Upper right corner = 0.04, 0.02\n"
+      " set Element size = 0.01\n set Initial velocity = 2*(2*x/0.04 - 1); 0\nend\n",
+      "damped_block");
+    ExplicitSolver solver(test_support::solver_parts(m), safety * m.critical.dt_critical, 1);
+    double         worst = 0.0;
+    while (solver.time() < 2e-5)
+      worst = std::max(worst, std::abs(solver.step_with_energy().residual()));
+    return worst / (0.5 * 2400 * 0.04 * 0.02 * 0.05 * 4.0 / 3.0); // of the initial kinetic energy
+  };
+  const double coarse = worst_residual(0.4), fine = worst_residual(0.2);
+  std::printf("damped block: largest residual %.3e at 0.4 dt_critical, %.3e at 0.2 (ratio %.2f)\n", coarse,
+              fine, coarse / fine);
+  // measured 3.19 and 2.5e-3 (before: 1.91 and 4.0e-2)
+  EXPECT_GT(coarse / fine, 3.0);
+  EXPECT_LT(coarse, 5e-3);
+}
