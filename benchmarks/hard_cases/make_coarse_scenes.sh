@@ -38,3 +38,20 @@ start = text.index("subsection Bar stirrups")
 end = text.index("\nend\n", start) + len("\nend\n")
 open(sys.argv[2], "w").write(text[:start] + text[end:])
 PY
+# The fast impacts: SS2a's own 211 kg drop-weight (the generator's first impact, so only the
+# speed and the end time differ from make_scene.py's scene) at 20 and 50 m/s, to 15 and 10 ms.
+for speed in 20 50; do
+  case $speed in 20) end=0.015 ;; 50) end=0.010 ;; esac
+  mkdir -p "$scenes/hard_fast_ss2a_${speed}ms"
+  { cat <<TEXT
+# Stability hard case (tests/app_tests.cmake, label stability; doc/verification_stability.md 4):
+# the scene below with its 211 kg drop-weight at $speed m/s instead of 8.0 m/s, to $end s. Written by
+# benchmarks/hard_cases/make_coarse_scenes.sh; do not edit by hand.
+TEXT
+    python3 "$here/../saatci_impact/make_scene.py" --structured --element-size 0.05 SS2a 0.01 "$end" \
+            "ss2a_${speed}ms_coarse" |
+    sed -e "s|set Directory        = .*|set Directory        = out|" \
+        -e "s|set Initial velocity = 0; -8\$|set Initial velocity = 0; -$speed|"
+  } > "$scenes/hard_fast_ss2a_${speed}ms/scene.prm"
+  grep -q "set Initial velocity = 0; -$speed\$" "$scenes/hard_fast_ss2a_${speed}ms/scene.prm"
+done

@@ -8,9 +8,10 @@
 
 #include <gtest/gtest.h>
 
-#include "scene_fixture.h"
+#include "stability_run.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <string>
 
@@ -18,57 +19,9 @@ using namespace rc_fdem;
 
 namespace
 {
-  struct CheckedRun
-  {
-    double               max_residual = 0.0; // largest relative energy residual seen
-    double               fastest      = 0.0; // largest nodal speed seen, m/s
-    unsigned int         inverted     = 0;   // largest count of inverted triangles seen
-    energy::EnergyLedger first, last;
-    unsigned long        steps = 0;
-  };
-
-  /** Runs the model to `end_time` at `safety` x dt_critical, checking every `every` steps. */
-  CheckedRun
-  run_checked(app::Model &m, const double end_time, const double safety,
-              const unsigned int every = 50, const unsigned int threads = 1)
-  {
-    std::vector<ForcePass *> passes;
-    ExplicitSolver solver(test_support::full_solver_parts(m, passes), safety * m.critical.dt_critical,
-                          threads);
-    CheckedRun r;
-    const auto n = static_cast<unsigned long>(std::ceil(end_time / solver.time_step()));
-    for (unsigned long s = 0; s < n; ++s)
-      {
-        if (s % every != 0 && s + 1 != n)
-          {
-            solver.step();
-            continue;
-          }
-        const energy::EnergyLedger ledger = solver.step_with_energy();
-        if (s == 0)
-          r.first = ledger;
-        r.last = ledger;
-        const StateExtremes x = solver.state_extremes();
-        r.fastest             = std::max(r.fastest, x.largest_speed);
-        r.inverted            = std::max(r.inverted, x.n_inverted);
-        if (!std::isfinite(ledger.residual()) || !std::isfinite(x.largest_speed))
-          {
-            ADD_FAILURE() << "not finite at t = " << ledger.time << solver.failure_site();
-            break;
-          }
-        r.max_residual = std::max(r.max_residual, ledger.relative_residual());
-      }
-    r.steps = solver.n_steps();
-    return r;
-  }
-
-  void
-  expect_sound(const CheckedRun &r, const double residual_bound, const double speed_bound)
-  {
-    EXPECT_LT(r.max_residual, residual_bound);
-    EXPECT_EQ(r.inverted, 0u);
-    EXPECT_LT(r.fastest, speed_bound);
-  }
+  using test_support::CheckedRun;
+  using test_support::expect_sound;
+  using test_support::run_checked;
 
   const std::string concrete_material = R"(
 subsection Material concrete
@@ -217,6 +170,9 @@ end
   const double   dt = 0.5 * m.critical.dt_critical;
   const CheckedRun r = run_checked(m, 1e6 * dt, 0.5, 1000);
   EXPECT_GE(r.steps, 1000000ul);
+  std::printf("long run: %lu steps, largest relative residual %.3e, final %.3e; joint work left in "
+              "fracture dissipation %.3e J of %.3e J\n",
+              r.steps, r.max_residual, r.last.relative_residual(), r.last.fracture, r.last.scale);
   expect_sound(r, 2e-3, 10.0);
   EXPECT_EQ(m.fracture_groups[0].n_damaged(), 0u); // elastic throughout
   // still vibrating with the energy it started with (no damping)

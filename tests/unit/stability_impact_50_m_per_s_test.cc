@@ -1,0 +1,20 @@
+// ctest-labels: stability verification
+//
+// Hard case (doc/verification_stability.md 4): SS2a's 211 kg drop-weight at 50 m/s on the
+// coarse beam (tests/scenes/hard_fast_ss2a_50ms).
+#include "fast_impact_case.h"
+
+using namespace rc_fdem;
+
+TEST(Stability, Impact50MetresPerSecondFragmentsTheBeamUnderThePlate)
+{
+  const auto f = test_support::run_fast_impact(50);
+  // measured: residual 6.9e-4, fastest node 90 m/s, 570 broken joints, 200 pieces within 0.3 m
+  // of midspan; after 10 ms the weight still at -24 m/s, its lowest node at y = 0.189 m (cpu 107 s)
+  test_support::expect_sound(f.run, 2e-3, 3.0 * 50.0);
+  EXPECT_GE(f.broken, 400u);
+  EXPECT_GE(f.pieces_under_plate, 100u);
+  // punching through: below the beam's mid-height (0.205 m) and still fast
+  EXPECT_LT(f.weight_lowest, 0.205);
+  EXPECT_LT(f.weight_speed_end, -10.0);
+}
