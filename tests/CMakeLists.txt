@@ -18,6 +18,9 @@ foreach(test_source ${RC_FDEM_UNIT_TESTS})
   set_tests_properties(${test_name} PROPERTIES LABELS "${labels}"
                        ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endforeach()
+# the fast impacts of the stability suite run on two threads (tests/unit/fast_impact_case.h)
+set_tests_properties(stability_impact_20_m_per_s_test stability_impact_50_m_per_s_test
+                     PROPERTIES PROCESSORS 2)
 
 # doc/parameters.md must be what the program prints.
 add_test(NAME doc_parameters_up_to_date
