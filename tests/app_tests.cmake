@@ -301,6 +301,8 @@ rc_app_refused(sequence.negative_speed sequence 1 impact_negative_speed.prm ""
                [[entry 'Impact 2/Speed': -8 m/s is not positive: give the downward speed as a positive number]])
 rc_app_refused(sequence.zero_gap sequence 1 impact_zero_gap.prm ""
                [[entry 'Impact 2/Starting gap': 0 m is not positive: the drop-weight starts above the plate]])
+rc_app_refused(sequence.implausible_mass sequence 1 implausible_impact_mass.prm ""
+               [[entry 'Impact 2/Drop-weight mass': 211000 kg is outside the plausible range 0\.001 to 100000 kg \(or 0\): did you mean 211 kg \(g given as kg\)\?]])
 rc_app_refused(sequence.no_end sequence 1 impact_no_end.prm ""
                [[entry 'Impact 2': the stage has no end: give 'Maximum duration', or the rest criterion]])
 rc_app_refused(sequence.without_drop_weight sequence 1 impact_without_drop_weight.prm ""

@@ -34,7 +34,7 @@ namespace rc_fdem::app
      */
     struct Range
     {
-      const char *section; // the subsection's first word: Model, Material, Steel, Bar, Body, Contact
+      const char *section; // the subsection's first word: Model, Material, Steel, Bar, Body, Impact, Contact
       const char *entry;
       double      low, high;
       const char *unit;
@@ -62,6 +62,7 @@ namespace rc_fdem::app
       {"Bar", "Bar diameter", 1e-3, 0.1, "m", true, RC_SLIPS(m_slips)},
       {"Bar", "Bar area", 1e-7, 1e-2, "m^2", true, RC_SLIPS(m2_slips)},
       {"Body", "Mass", 1e-3, 1e5, "kg", true, RC_SLIPS(kg_slips)},
+      {"Impact", "Drop-weight mass", 1e-3, 1e5, "kg", true, RC_SLIPS(kg_slips)},
       {"Contact", "Friction coefficient", 0.0, 2.0, "", true, nullptr, 0},
     };
 #undef RC_SLIPS
