@@ -15,6 +15,8 @@
 #include <numeric>
 #include <vector>
 
+#include <string>
+
 namespace rc_fdem::test_support
 {
   struct CheckedRun
@@ -142,5 +144,27 @@ namespace rc_fdem::test_support
           broken += joints::is_broken(g.points[2 * j].law) && joints::is_broken(g.points[2 * j + 1].law);
       }
     return broken;
+  }
+
+  /**
+   * The fracturing concrete of the stability cases (rate effect on), as a scene's
+   * 'Material concrete' subsection; `extra` goes before its end (more entries).
+   */
+  inline std::string
+  fracturing_concrete(const std::string &extra = "")
+  {
+    return R"(
+subsection Material concrete
+  set Density                 = 2400
+  set Young's modulus         = 30e9
+  set Poisson's ratio         = 0.2
+  set Fracture                = true
+  set Tensile strength        = 3e6
+  set Cohesion                = 6e6
+  set Fracture energy mode I  = 60
+  set Fracture energy mode II = 300
+  set Strain rate effect      = true
+  set Maximum strength factor = 1.5
+)" + extra + "end\n";
   }
 } // namespace rc_fdem::test_support

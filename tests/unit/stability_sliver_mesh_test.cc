@@ -119,19 +119,7 @@ set Bodies    = bar
 subsection Model
   set Thickness = 0.05
 end
-subsection Material concrete
-  set Density                 = 2400
-  set Young's modulus         = 30e9
-  set Poisson's ratio         = 0.2
-  set Fracture                = true
-  set Tensile strength        = 3e6
-  set Cohesion                = 6e6
-  set Fracture energy mode I  = 60
-  set Fracture energy mode II = 300
-  set Strain rate effect      = true
-  set Maximum strength factor = 1.5
-end
-subsection Body bar
+)" << test_support::fracturing_concrete() << R"(subsection Body bar
   set Material         = concrete
   set Mesh             = gmsh
   set Mesh file        = )" << msh << R"(

@@ -23,20 +23,8 @@ namespace
   using test_support::expect_sound;
   using test_support::run_checked;
 
-  const std::string concrete_material = R"(
-subsection Material concrete
-  set Density                 = 2400
-  set Young's modulus         = 30e9
-  set Poisson's ratio         = 0.2
-  set Fracture                = true
-  set Tensile strength        = 3e6
-  set Cohesion                = 6e6
-  set Fracture energy mode I  = 60
-  set Fracture energy mode II = 300
-  set Strain rate effect      = true
-  set Maximum strength factor = 1.5
-%EXTRA%end
-)";
+  // the placeholder takes the entries a case adds (see with())
+  const std::string concrete_material = test_support::fracturing_concrete("%EXTRA%");
 
   std::string
   with(std::string text, const std::string &key, const std::string &value)
