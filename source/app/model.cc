@@ -212,7 +212,7 @@ namespace rc_fdem::app
             {
               throw InputError(scene.file, section + fracture_entry(e.what()), e.what());
             }
-          g.max_factor_change  = f.max_factor_change;
+          g.max_factor_rate    = f.max_factor_rate;
           g.shear_softening    = f.shear_softening;
           g.strain_rate_effect = f.strain_rate_effect;
           g.select_passes();

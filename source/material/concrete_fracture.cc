@@ -45,9 +45,11 @@ namespace rc_fdem::material
                       "aggregate interlock [Pa].");
     prm.declare_entry("Maximum strength factor", "2", Double(1.0),
                       "Largest dynamic increase factor applied [-].");
-    prm.declare_entry("Maximum strength factor change per step", "1e-3", Double(0.0),
-                      "Largest change of a joint point's dynamic increase factor in one time "
-                      "step, so that noise in the opening rate cannot drive it [-].");
+    prm.declare_entry("Maximum strength factor rate", "1.25e4", Double(0.0),
+                      "Largest rate of change of a joint point's dynamic increase factor "
+                      "[1/s]: it moves by at most this x dt per step, so that noise in the "
+                      "opening rate cannot drive it, and by the same amount per unit time on "
+                      "any mesh and time step (1.25e4/s: from 1 to 2 in 80 us).");
     prm.declare_entry("Maximum strain rate", "160", Double(0.0),
                       "Strain rates above this count as this in the dynamic increase "
                       "factor [1/s].");
@@ -79,7 +81,7 @@ namespace rc_fdem::material
     strain_rate_effect      = prm.get_bool("Strain rate effect");
     compressive_strength    = prm.get_double("Compressive strength");
     max_strength_factor     = prm.get_double("Maximum strength factor");
-    max_factor_change       = prm.get_double("Maximum strength factor change per step");
+    max_factor_rate         = prm.get_double("Maximum strength factor rate");
     max_strain_rate         = prm.get_double("Maximum strain rate");
     aggregate_interlock     = prm.get_bool("Aggregate interlock");
     aggregate_size          = prm.get_double("Aggregate size");

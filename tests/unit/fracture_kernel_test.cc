@@ -67,7 +67,7 @@ namespace
     /** One pass at separation (opening, sliding); returns the two points' mean tractions. */
     joints::JointTraction
     impose(const double opening, const double sliding, const bool energy = false,
-           double *recoverable = nullptr)
+           double *recoverable = nullptr, const double dt = 1e-7)
     {
       for (const unsigned int i : side_b)
         {
@@ -75,7 +75,7 @@ namespace
           model.state.y[i] = y0[i] + opening * ny + sliding * ty;
         }
       const auto pass = energy ? group->pass_with_energy : group->pass;
-      const auto r    = pass(0, group->joints.n_joints, *group, model.state, model.slots, 1e-7);
+      const auto r    = pass(0, group->joints.n_joints, *group, model.state, model.slots, dt);
       work += r.work;
       if (recoverable)
         *recoverable = r.recoverable;
@@ -364,9 +364,9 @@ TEST(FractureKernel, JointBrokenUnderCompressionLeavesOnlyOnceOpen)
 TEST(FractureKernel, StrainRateRaisesTheStrengthWithinTheCap)
 {
   OneJoint j(" set Strain rate effect = true\n set Maximum strength factor = 2\n"
-             " set Maximum strength factor change per step = 0.01\n");
+             " set Maximum strength factor rate = 1e5\n");
   // Opening at a constant rate: rate = (d delta / dt) / h; the factor moves by at most
-  // 0.01 per pass towards the DIF of that rate.
+  // 1e5/s x 1e-7 s = 0.01 per pass towards the DIF of that rate.
   const double dt = 1e-7, rate = 5.0; // 1/s; the 20 steps stay below delta_t (no freezing)
   const double target = joints::tensile_dynamic_increase_factor(j.group->dif, rate);
   double       delta = 0.0, previous = 1.0;
@@ -380,6 +380,26 @@ TEST(FractureKernel, StrainRateRaisesTheStrengthWithinTheCap)
     }
   EXPECT_NEAR(previous, std::min(1.2, target), 1e-12);
   EXPECT_GT(target, 1.2);
+}
+
+// The limiter caps the factor's change per unit time, not per step: opening at the same
+// constant rate for the same 2 us, the factor rises to the same value with dt = 1e-7 s
+// (20 passes) as with dt = 2.5e-8 s (80 passes). A cap per step (the earlier entry) gave
+// 1.02 against 1.08, a strength that rose with the mesh's refinement.
+TEST(FractureKernel, StrengthFactorRisesAtTheSameRateForAnyTimeStep)
+{
+  const auto factor_after = [](const double dt) {
+    OneJoint     j(" set Strain rate effect = true\n set Maximum strength factor = 2\n"
+                   " set Maximum strength factor rate = 1e4\n");
+    const double rate = 5.0, duration = 2e-6; // 1/s, s; stays below delta_t (no freezing)
+    const int    passes = int(std::lround(duration / dt));
+    for (int k = 1; k <= passes; ++k)
+      j.impose(rate * j.h * dt * k, 0.0, false, nullptr, dt);
+    return j.group->points[0].law.strength_factor;
+  };
+  const double coarse = factor_after(1e-7), fine = factor_after(2.5e-8);
+  EXPECT_NEAR(coarse, 1.0 + 1e4 * 2e-6, 1e-12);
+  EXPECT_NEAR(fine, coarse, 1e-12);
 }
 
 // The pass takes a vectorised short cut for intact points below both elastic limits

@@ -64,7 +64,7 @@ namespace rc_fdem::joints
     std::string             material_name;
     ConcreteJointParameters law{};
     TensileDifParameters    dif{};
-    double                  max_factor_change = 0.0; // per step
+    double                  max_factor_rate = 0.0; // 1/s; per step at most this x dt
     bool                    shear_softening = true, strain_rate_effect = false;
     bool                    aggregate_interlock = false; // its broken joints interlock
     AggregateInterlockParameters interlock{};

@@ -174,6 +174,8 @@ namespace rc_fdem::joints
     //    (The damage is tested here, not in loop 1: its strided load in the array of
     //    structs stops GCC from vectorising loop 1.)
     const double inv_dt = 1.0 / dt;
+    // per unit time, not per step: the DIF rises alike on every mesh and time step
+    const double max_factor_change = g.max_factor_rate * dt;
     for (unsigned int i = 0; i < n; ++i)
       {
         // Broken at both points, the joint is only the faces' compression, and the
@@ -221,7 +223,7 @@ namespace rc_fdem::joints
                 // strain rate = opening rate / h; closing counts as no rate
                 const double rate = (o - point.opening) * inv_dt / h;
                 factor = rate_limited_dynamic_factor(g.dif, rate, point.law.strength_factor,
-                                                     g.max_factor_change);
+                                                     max_factor_change);
               }
           if constexpr (shear_softening)
             {

@@ -27,7 +27,7 @@ namespace rc_fdem::material
     bool   strain_rate_effect      = false;  // tensile DIF, paper eqs. 6-7
     double compressive_strength    = 30.0e6; // f'c for the DIF, Pa
     double max_strength_factor     = 2.0;    // largest DIF applied, -
-    double max_factor_change       = 1e-3;   // largest change of a point's DIF per step, -
+    double max_factor_rate         = 1.25e4; // largest rate of change of a point's DIF, 1/s
     double max_strain_rate         = 160.0;  // strain rates above count as this, 1/s
     bool   aggregate_interlock     = false;  // shear across broken joints (not in the paper)
     double aggregate_size          = 0.01;   // largest aggregate a, m
