@@ -27,6 +27,9 @@ VARIANTS = {
                      "Material striker": {"Density": "7850", "Young's modulus": "20e9",
                                           "Poisson's ratio": "0.3"},
                      "Body weight": {"Material": "striker"}},
+    # the crack spacing of the adjacent-crack reduction as a property of the member (fib MC
+    # 2010 mean spacing of the bottom bars, about 0.18 m) instead of h / 2
+    "crack_spacing": {f"Bar {b}": {"Crack spacing": "0.18"} for b in ("bottom", "top", "stirrups")},
     "elastic_steel": {"Steel longitudinal": {"Yield stress": "4640e6", "Ultimate stress": "6300e6"},
                       "Steel stirrup": {"Yield stress": "6050e6", "Ultimate stress": "6520e6"}},
 }

@@ -205,7 +205,9 @@ namespace rc_fdem::app
                                           fracture.enabled ? 2.0 * h * fracture.tensile_strength /
                                                                concrete.joint_normal_penalty :
                                                              std::numeric_limits<double>::infinity());
-                J.adjacent_factor.push_back(rebar::adjacent_crack_factor(0.5 * h, bar.diameter));
+                // l_cr: the member's crack spacing if the scene gives it, else the paper's h / 2
+                const double crack_spacing = bar.crack_spacing > 0.0 ? bar.crack_spacing : 0.5 * h;
+                J.adjacent_factor.push_back(rebar::adjacent_crack_factor(crack_spacing, bar.diameter));
                 J.area.push_back(bar.total_area());
                 J.count.push_back(bar.count);
                 J.yield_weight.push_back(bar.curvature_yield_weight);

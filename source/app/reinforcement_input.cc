@@ -61,6 +61,13 @@ namespace rc_fdem::app
       prm.declare_entry("Foundation coefficient", "0.8", Patterns::Double(0.0),
                         "c1 of the foundation modulus under the dowel, used when 'Curvature "
                         "length' is 0 [-].");
+      prm.declare_entry("Crack spacing", "0", Patterns::Double(0.0),
+                        "Spacing l_cr of the cracks along the bar in the adjacent-crack "
+                        "reduction of the slip (paper eqs. 12-13) [m]: a property of the "
+                        "member (cover, bar, bond), e.g. the mean crack spacing of fib Model "
+                        "Code 2010 7.6.4. 0: half the element size at each bar joint, as in the "
+                        "paper; that ties the bar's response at a crack to the mesh "
+                        "(doc/mesh_convergence.md).");
       prm.declare_entry("Curvature yield weight", "1", Patterns::Double(0.0, 1.0),
                         "Weight of the yield reduction by the dowel's bending [-]; 0: none.");
       prm.declare_entry("Strain probe", "", Patterns::Anything(),
@@ -187,6 +194,7 @@ namespace rc_fdem::app
         b.curvature_length       = prm.get_double("Curvature length");
         b.foundation_coefficient = prm.get_double("Foundation coefficient");
         b.curvature_yield_weight = prm.get_double("Curvature yield weight");
+        b.crack_spacing          = prm.get_double("Crack spacing");
         const std::string probe  = prm.get("Strain probe");
         prm.leave_subsection();
         if (std::hypot(b.end_x - b.start_x, b.end_y - b.start_y) <= 0.0)

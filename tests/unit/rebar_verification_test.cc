@@ -4,6 +4,7 @@
 // to rupture, and a bar whose concrete fragments (finite, energy balanced).
 // ctest-labels: rebar verification
 #include <rc_fdem/app/model.h>
+#include <rc_fdem/rebar/bond_slip_law.h>
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <numeric>
 #include <sstream>
 
 #include "scene_fixture.h"
@@ -333,4 +335,37 @@ TEST(RebarFragmentation, BarsInFragmentingConcreteStayFiniteAndBalanced)
   // 5e-3: measured 2.2e-3 with contact and interlock, 2.6e-3 with contact alone (8.5e-4
   // before broken joints had to be apart along the whole edge to leave; session 2's note)
   EXPECT_LT(worst, 5e-3);
+}
+
+// 'Crack spacing' makes the adjacent-crack reduction (eqs. 12-13) a property of the member:
+// every bar joint takes alpha(l_cr) on any mesh. Left at 0, alpha follows the paper's
+// l_cr = h / 2 and falls with the element size (alpha -> 0.1175 as l_cr -> 0), which made
+// the bars at a crack stiffer and more brittle as the mesh was refined.
+// (Both meshes put the bar at mid-height of a row of cells, not on an edge.)
+TEST(RebarPrism, CrackSpacingMakesTheAdjacentCrackFactorMeshIndependent)
+{
+  const auto factors = [](const double element_size, const std::string &spacing) {
+    std::string text = prism_scene(0.0);
+    const std::string size_entry = " set Element size = 0.02\n";
+    text.replace(text.find(size_entry), size_entry.size(),
+                 " set Element size = " + std::to_string(element_size) + "\n");
+    if (!spacing.empty())
+      text.replace(text.find(" set Strain probe"), 0, " set Crack spacing = " + spacing + "\n");
+    const app::Model m = test_support::model_from_text(text, "crack_spacing");
+    return m.rebar->bar_joints.adjacent_factor;
+  };
+  const double l_cr = 0.15, expected = rebar::adjacent_crack_factor(l_cr, D);
+  for (const double h : {0.04, 0.015})
+    {
+      const auto alpha = factors(h, "0.15");
+      ASSERT_GT(alpha.size(), 5u);
+      for (const double a : alpha)
+        EXPECT_DOUBLE_EQ(a, expected) << "h = " << h;
+    }
+  // the paper's choice: alpha of h / 2, h the joint's element size (A_a + A_b) / L_edge
+  const auto coarse = factors(0.04, ""), fine = factors(0.015, "");
+  const double mean_coarse = std::accumulate(coarse.begin(), coarse.end(), 0.0) / coarse.size();
+  const double mean_fine   = std::accumulate(fine.begin(), fine.end(), 0.0) / fine.size();
+  EXPECT_LT(mean_fine, mean_coarse - 0.02);
+  EXPECT_LT(mean_coarse, 0.5 * expected);
 }

@@ -39,6 +39,7 @@ namespace rc_fdem::app
     double       curvature_length       = 0.0;    // L_c, m; 0: beam on elastic foundation
     double       foundation_coefficient = 0.8;    // c1 of the foundation modulus
     double       curvature_yield_weight = 1.0;    // weight of the yield reduction by curvature
+    double       crack_spacing          = 0.0;    // l_cr of eqs. 12-13, m; 0: h / 2 per joint (paper)
     bool         probe = false;                   // strain probe near (probe_x, probe_y)
     double       probe_x = 0.0, probe_y = 0.0;
 

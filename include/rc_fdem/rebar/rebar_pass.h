@@ -59,7 +59,7 @@ namespace rc_fdem::rebar
     std::vector<unsigned int> edge_node0, edge_node1;
     std::vector<double> axial_penalty, transverse_penalty; // N/m, before the crack opens
     std::vector<double> opening_limit;   // delta_t of the concrete joint there, m (inf: never)
-    std::vector<double> adjacent_factor; // alpha of eq. 13 for l_cr = h / 2
+    std::vector<double> adjacent_factor; // alpha of eq. 13 ('Crack spacing', or l_cr = h / 2)
     std::vector<double> area;            // steel area of all bars of the line, m^2
     std::vector<double> count;           // bars in the line (dowel shear is per bar)
     std::vector<double> yield_weight;    // weight of the curvature yield reduction
