@@ -15,8 +15,12 @@ import argparse, concurrent.futures, csv, json, math, os, subprocess, sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 
+BARS = ("bottom", "top", "stirrups")
 VARIANTS = {
+    # the scene as make_scene.py writes it (since session 8 with 'Crack spacing' 0.18 m)
     "base": {},
+    # the paper's l_cr = h / 2 at each bar joint (the shipped choice before session 8)
+    "paper_crack_spacing": {f"Bar {b}": {"Crack spacing": "0"} for b in BARS},
     "no_rate": {"Material concrete": {"Strain rate effect": "false"}},
     "no_interlock": {"Material concrete": {"Aggregate interlock": "false"}},
     "no_damping": {"Material concrete": {"Viscous damping": "0"}},
@@ -28,8 +32,13 @@ VARIANTS = {
                                           "Poisson's ratio": "0.3"},
                      "Body weight": {"Material": "striker"}},
     # the crack spacing of the adjacent-crack reduction as a property of the member (fib MC
-    # 2010 mean spacing of the bottom bars, about 0.18 m) instead of h / 2
-    "crack_spacing": {f"Bar {b}": {"Crack spacing": "0.18"} for b in ("bottom", "top", "stirrups")},
+    # 2010 mean spacing of the bottom bars, about 0.18 m) instead of h / 2: what 'base' is now
+    "crack_spacing": {f"Bar {b}": {"Crack spacing": "0.18"} for b in BARS},
+    # crack spacing 0.18 m and almost no dowel action of the longitudinal bars (a curvature
+    # length of 1 m makes the dowel stiffness 34.9 E_s I / L_c^3 negligible)
+    "spacing_no_dowel": {**{f"Bar {b}": {"Crack spacing": "0.18", "Curvature length": "1"}
+                            for b in ("bottom", "top")},
+                         "Bar stirrups": {"Crack spacing": "0.18"}},
     "elastic_steel": {"Steel longitudinal": {"Yield stress": "4640e6", "Ultimate stress": "6300e6"},
                       "Steel stirrup": {"Yield stress": "6050e6", "Ultimate stress": "6520e6"}},
 }

@@ -221,6 +221,10 @@ else:
                     f"{2e3 * h:g} mm).\n")
     if args.structured_steel:
         mesh_comment += "# The steel bodies: generated rectangles (--structured-steel).\n"
+# l_cr of the adjacent-crack reduction (paper eqs. 12-13) as a property of the member, not
+# h / 2: fib MC 2010 7.6.4 mean crack spacing of the bottom bars, (2/3) 2 (c + phi / (4 x 1.8
+# rho_s,ef)) with c = 38 mm, phi = 29.9 mm, rho_s,ef = 1400 / (250 x 2.5 x 53) (doc/mesh_convergence.md)
+CRACK_SPACING = 0.18
 spacing = specimen["stirrup_spacing"]
 # stirrups symmetric about midspan, none on it (s/2 + k s), at least 110 mm from the ends
 per_side = int((2.44 - 0.11 - spacing / 2) / spacing + 1e-9) + 1
@@ -250,7 +254,9 @@ scene = f"""# Toronto drop-weight test {name} (Saatci & Vecchio 2009), first imp
 # steel block of the given mass, starting 1 mm above the plate; supports and
 # hold-downs are fixed 100 mm wide steel blocks; friction 0.3 at every contact;
 # E_c = 2 f_c / eps_0; G_f = 73 f_c^0.18 (fib MC 2010); c = 2 f_t; viscous damping 5e5 Pa s;
-# eps_sh, eps_u of the steels assumed; {interlock_comment}
+# eps_sh, eps_u of the steels assumed; crack spacing of the bars 0.18 m (fib MC 2010,
+# doc/theory/reinforcement.md 2.5);
+# {interlock_comment}
 {mesh_comment}{measured}set Name        = {scene_name}
 set Materials   = concrete, steel
 set Bodies      = beam, plate, weight, left_support, right_support, left_hold, right_hold
@@ -344,7 +350,7 @@ subsection Probe midspan_deflection
 end
 
 {steel_sections()}
-{bar_sections(-2.41, 2.41, 0.0125, first_stirrup, n_stirrups, spacing)}
+{bar_sections(-2.41, 2.41, 0.0125, first_stirrup, n_stirrups, spacing, crack_spacing=CRACK_SPACING)}
 """
 if args.output:
     with open(args.output, "w") as f:

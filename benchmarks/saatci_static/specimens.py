@@ -50,10 +50,12 @@ end
 
 
 def bar_sections(x_start, x_end, strain_probe_x, first_stirrup, n_stirrups, spacing, depth=0.41,
-                 cover_centroid=0.053):
+                 cover_centroid=0.053, crack_spacing=None):
     """Bars bottom and top (2 No. 30 each) from x_start to x_end, a strain probe on the bottom
-    line, and n_stirrups closed D6 stirrups from first_stirrup at the given spacing."""
+    line, and n_stirrups closed D6 stirrups from first_stirrup at the given spacing; with
+    crack_spacing [m], every bar line gets that 'Crack spacing' (else the paper's h / 2)."""
     n = number
+    l_cr = f"\n  set Crack spacing = {n(crack_spacing)}" if crack_spacing else ""
     return f"""# 2 No. 30 (700 mm^2 each) at 53 mm from the bottom and from the top face
 subsection Bar bottom
   set Steel        = longitudinal
@@ -62,7 +64,7 @@ subsection Bar bottom
   set Bars in line = 2
   set Bar diameter = 0.0299
   set Bar area     = 700e-6
-  set Strain probe = {n(strain_probe_x)}, {n(cover_centroid)}
+  set Strain probe = {n(strain_probe_x)}, {n(cover_centroid)}{l_cr}
 end
 
 subsection Bar top
@@ -71,7 +73,7 @@ subsection Bar top
   set End point    = {n(x_end)}, {n(depth - cover_centroid)}
   set Bars in line = 2
   set Bar diameter = 0.0299
-  set Bar area     = 700e-6
+  set Bar area     = 700e-6{l_cr}
 end
 
 # closed D6 stirrups every {spacing * 1000:.0f} mm: one line per stirrup, its two legs counted
@@ -84,5 +86,5 @@ subsection Bar stirrups
   set Bar diameter = 0.00702
   set Bar area     = 38.71e-6
   set Copies       = {n_stirrups}
-  set Copy offset  = {n(spacing)}, 0
+  set Copy offset  = {n(spacing)}, 0{l_cr}
 end"""

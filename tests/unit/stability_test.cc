@@ -163,6 +163,12 @@ end
               r.steps, r.max_residual, r.last.relative_residual(), r.last.fracture, r.last.scale);
   expect_sound(r, 2e-3, 10.0);
   EXPECT_EQ(m.fracture_groups[0].n_damaged(), 0u); // elastic throughout
-  // still vibrating with the energy it started with (no damping)
-  EXPECT_NEAR((r.last.kinetic + r.last.strain + r.last.bond) / r.first.kinetic, 1.0, 2e-3);
+  // still vibrating with the energy it started with (no damping), but for the small loops the
+  // rate effect draws before the peak: the strength factor follows the opening rate, so the
+  // pre-peak curve is higher while a joint opens than while it closes (doc/theory/
+  // concrete_joint.md 6.1). The ledger books that work as fracture dissipation; measured
+  // 0.70 % of the energy over the 10^6 steps since the factor's cap is per unit time
+  // (1.25e4/s x dt; with 1e-3 per step, session 6: 0.043 %)
+  EXPECT_LT(r.last.fracture, 1e-2 * r.first.kinetic);
+  EXPECT_NEAR((r.last.kinetic + r.last.strain + r.last.bond + r.last.fracture) / r.first.kinetic, 1.0, 2e-3);
 }
