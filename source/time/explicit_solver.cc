@@ -90,12 +90,27 @@ namespace rc_fdem
           name += g.strain_rate_effect ? ", rate effect)" : ")";
           fracture_cost.push_back(costs.add(name));
         }
-    fracture_done.resize(fracture_cost.size());
-    for (const ForcePass *pass : parts.force_passes)
-      pass_cost.push_back(costs.add(pass->effect_name()));
+    for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
+      {
+        pass_cost.push_back(costs.add(parts.force_passes[p]->effect_name()));
+        (parts.force_passes[p]->reads_fracture_groups() ? passes_before : passes_beside).push_back(p);
+      }
     if (threads > 1)
       waiting_cost = costs.add("threads waiting (load imbalance)");
     ledger_cost = costs.add("energy ledger (history steps)");
+    region_seconds.assign(threads * costs.names().size(), 0.0);
+  }
+
+  EffectCosts
+  ExplicitSolver::effect_costs() const
+  {
+    // the region's charges: the mean over the threads of each one's share
+    EffectCosts  all      = costs;
+    const auto   n        = costs.names().size();
+    for (unsigned int t = 0; t < threads; ++t)
+      for (unsigned int e = 0; e < n; ++e)
+        all.charge(e, region_seconds[t * n + e] / threads);
+    return all;
   }
 
   void
@@ -106,23 +121,46 @@ namespace rc_fdem
     const unsigned int n_jnt = parts.joints.n_joints;
     const unsigned int n_groups = fracture_blocks.size();
     auto clock = Clock::now();
-    for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
+    for (const unsigned int p : passes_before)
       {
         parts.force_passes[p]->add_forces(parts.state, *parts.loads, current_time, dt, with_energy);
         clock = costs.charge_since(pass_cost[p], clock);
       }
     // the scene's velocities are v(0): the first kick is half a step
     step_input.kick_fraction = steps_done == 0 ? 0.5 : 1.0;
-    Clock::time_point elastic_done, barrier_done;
+    const unsigned int n_effects = costs.names().size();
+    // every thread's clock starts where the region does: a thread's start-up goes to
+    // its first charge, and the threads' shares add up to the region's wall time
+    const auto        region_start = Clock::now();
+    Clock::time_point master_done; // thread 0's last charge: the join is charged from there
 #pragma omp parallel num_threads(threads)
     {
-      const bool clock_thread = omp_get_thread_num() == 0;
-#pragma omp for schedule(static) nowait
+      double *const seconds = region_seconds.data() + omp_get_thread_num() * n_effects;
+      auto          tick    = region_start;
+      const auto    charge  = [&](const unsigned int effect) {
+        const auto now = Clock::now();
+        seconds[effect] += std::chrono::duration<double>(now - tick).count();
+        tick = now;
+      };
+      // Passes that read only positions and velocities (bars, settling) run on one
+      // thread while the others take joint blocks; the blocks are dynamic so that
+      // this thread joins them when it is done. Every block writes its own slots and
+      // result, summed in block order: the same bits whoever runs which block.
+      if (!passes_beside.empty())
+        {
+#pragma omp single nowait
+          for (const unsigned int p : passes_beside)
+            {
+              parts.force_passes[p]->add_forces(parts.state, *parts.loads, current_time, dt, with_energy);
+              charge(pass_cost[p]);
+            }
+        }
+#pragma omp for schedule(dynamic, 1) nowait
       for (unsigned int b = 0; b < n_joint_blocks; ++b)
         joints::compute_joint_forces(b * block_size, std::min(n_jnt, (b + 1) * block_size),
                                      parts.joints, parts.bond_law, parts.state, parts.slots);
-      if (clock_thread)
-        elastic_done = Clock::now();
+      if (n_jnt > 0)
+        charge(elastic_joint_cost);
       // Concrete joints write their own slots, so they need no barrier after the
       // elastic ones; the triangle pass below waits for both.
       for (unsigned int g = 0; g < n_groups; ++g)
@@ -130,35 +168,26 @@ namespace rc_fdem
           auto &group = (*parts.fracture_groups)[g];
           const joints::ConcretePass pass = with_energy ? group.pass_with_energy : group.pass;
           const unsigned int n = group.joints.n_joints;
-#pragma omp for schedule(static) nowait
+#pragma omp for schedule(dynamic, 1) nowait
           for (unsigned int b = 0; b < n_fracture_blocks[g]; ++b)
             fracture_blocks[g][b] = pass(b * block_size, std::min(n, (b + 1) * block_size), group,
                                          parts.state, parts.slots, dt);
-          if (clock_thread)
-            fracture_done[g] = Clock::now();
+          charge(fracture_cost[g]);
         }
 #pragma omp barrier
-      if (clock_thread)
-        barrier_done = Clock::now();
+      charge(threads > 1 ? waiting_cost : triangle_cost);
 #pragma omp for schedule(static)
       for (unsigned int b = 0; b < n_triangle_blocks; ++b)
         block_viscous_power[b] = kernel(b * block_size, std::min(n_tri, (b + 1) * block_size),
                                         parts.triangles, parts.slots, step_input, parts.state);
+      charge(triangle_cost);
+      if (omp_get_thread_num() == 0)
+        master_done = tick;
     }
-    {
-      // thread 0's share of each loop; the region's start-up goes to the first loop
-      const auto seconds = [](const Clock::time_point a, const Clock::time_point b) {
-        return std::chrono::duration<double>(b - a).count();
-      };
-      if (n_jnt > 0)
-        costs.charge(elastic_joint_cost, seconds(clock, elastic_done)), clock = elastic_done;
-      for (unsigned int g = 0; g < n_groups; ++g)
-        costs.charge(fracture_cost[g], seconds(clock, fracture_done[g])), clock = fracture_done[g];
-      costs.charge(threads > 1 ? waiting_cost : triangle_cost, seconds(clock, barrier_done));
-      costs.charge_since(triangle_cost, barrier_done);
-    }
+    costs.charge_since(triangle_cost, master_done);
     if (n_groups > 0)
       finish_fracture_passes(with_energy);
+    clock = Clock::now(); // the step's sums below belong to the triangles' update
     if (parts.damping)
       {
         double power = 0.0;
@@ -185,6 +214,7 @@ namespace rc_fdem
       }
     current_time += dt;
     ++steps_done;
+    costs.charge_since(triangle_cost, clock);
   }
 
   void

@@ -74,6 +74,12 @@ namespace rc_fdem::contact
       return friction_dissipation;
     }
 
+    bool
+    reads_fracture_groups() const override
+    {
+      return true; // broken joints and damage
+    }
+
     std::string
     effect_name() const override
     {

@@ -40,6 +40,12 @@ namespace rc_fdem::joints
       return work - stored;
     }
 
+    bool
+    reads_fracture_groups() const override
+    {
+      return true; // broken joints and damage
+    }
+
     std::string
     effect_name() const override
     {

@@ -99,11 +99,8 @@ namespace rc_fdem
      * elastic bond joints, each fracture group, each force pass, the threads' waiting
      * at the barrier (several threads only) and the energy ledger of history steps.
      */
-    const EffectCosts &
-    effect_costs() const
-    {
-      return costs;
-    }
+    EffectCosts
+    effect_costs() const;
 
     /** Fastest node, inverted triangles: checked on history steps (read-only). */
     StateExtremes
@@ -167,7 +164,11 @@ namespace rc_fdem
     EffectCosts               costs;
     unsigned int              triangle_cost, elastic_joint_cost = 0, waiting_cost = 0, ledger_cost;
     std::vector<unsigned int> fracture_cost, pass_cost;
-    std::vector<EffectCosts::Clock::time_point> fracture_done;
+    // seconds per thread and effect inside the parallel region (each thread's own share)
+    std::vector<double> region_seconds;
+    // force passes before the parallel region (they read the fracture groups) and
+    // beside the joint blocks (they do not)
+    std::vector<unsigned int> passes_before, passes_beside;
 
     double        current_time = 0.0;
     unsigned long steps_done   = 0;

@@ -57,6 +57,17 @@ namespace rc_fdem
     virtual double
     dissipated_energy() const = 0;
 
+    /**
+     * Whether the pass reads the fracture groups (joint states, broken joints), which
+     * the joint pass writes: such a pass runs before the step's parallel region; the
+     * others run beside the joint blocks, on the thread that takes them.
+     */
+    virtual bool
+    reads_fracture_groups() const
+    {
+      return false;
+    }
+
     /** The effect's name in the run's cost table (summary.json "effects"). */
     virtual std::string
     effect_name() const = 0;
