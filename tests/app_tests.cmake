@@ -205,9 +205,16 @@ set_tests_properties(app.io.fixed_fracturing PROPERTIES LABELS "io;fracture")
 rc_app_refused(io.implausible_tensile_strength io 1 implausible_tensile_strength.prm ""
                [[entry 'Material concrete/Tensile strength': 6\.2 Pa is outside the plausible range 500000 to 2e\+07 Pa: did you mean 6\.2e\+06 Pa \(MPa given as Pa\)\? \(to run it anyway: 'set Allow implausible values = true' in subsection Model\)]])
 rc_app_refused(io.implausible_thickness io 1 implausible_thickness.prm ""
-               [[entry 'Model/Thickness': 250 m is outside the plausible range 0\.001 to 10 m: did you mean 0\.25 m \(mm given as m\)\?]])
+               [[entry 'Model/Thickness': 250 m is outside the plausible range 0\.001 to 10 m: did you mean 0\.25 m \(mm given as m\) or 2\.5 m \(cm given as m\)\?]])
 rc_app_refused(io.implausible_gravity io 1 implausible_gravity.prm ""
                [[entry 'Model/Gravitational acceleration': -9810 m/s\^2 is outside the plausible range -100 to 100 m/s\^2: did you mean -9\.81 m/s\^2 \(mm/s\^2 given as m/s\^2\)\?]])
+# An error about an entry that an included fragment sets names the fragment and its
+# line; a Young's modulus of 200 offers both units that land in the range.
+rc_app_refused(io.entry_in_fragment io 1 entry_in_fragment.prm ""
+               [[entry_in_fragment\.prm, included fragment [^ ]*fragments/concrete_slip\.prm line 5, entry 'Material concrete/Young's modulus': 200 Pa is outside the plausible range 100000 to 1e\+12 Pa: did you mean 2e\+08 Pa \(MPa given as Pa\) or 2e\+11 Pa \(GPa given as Pa\) or 200000 Pa \(kPa given as Pa\)\?]])
+# An entry renamed since an earlier version: its new name and how to convert.
+rc_app_refused(io.renamed_entry io 1 renamed_entry.prm ""
+               [=[Line <22> of file <[^>]*renamed_entry\.prm>: No entry with name <Maximum strength factor change per step> was declared in the current subsection\. 'Maximum strength factor change per step' was replaced by 'Maximum strength factor rate': a rate per unit time \[1/s\]]=])
 rc_app_refused(io.compressive_below_tensile io 1 compressive_below_tensile.prm ""
                [[entry 'Material concrete/Compressive strength': 2e\+06 Pa is below the tensile strength 3e\+06 Pa of the material]])
 rc_app_test(io.allowed_implausible io check_cli.cmake -DMODE=run -DSCENE=${RC_APP_BAD}/allowed_implausible.prm

@@ -1,5 +1,6 @@
 // rc_fdem: the application. Reads a scene file and runs it; see --help.
 #include <rc_fdem/app/scene.h>
+#include <rc_fdem/app/scene_file_scan.h>
 #include <rc_fdem/app/simulation.h>
 #include <rc_fdem/app/version.h>
 #include <rc_fdem/base/input_error.h>
@@ -167,7 +168,7 @@ main(int argc, char **argv)
     }
   catch (const InputError &e)
     {
-      std::cerr << "rc_fdem: " << e.what() << '\n';
+      std::cerr << "rc_fdem: " << app::pointing_into_fragment(e, scene_file).what() << '\n';
       return 1;
     }
   catch (const app::RunError &e)

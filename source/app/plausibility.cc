@@ -105,18 +105,18 @@ namespace rc_fdem::app
       return with_unit(r.low, "") + " to " + with_unit(r.high, r.unit) + (r.zero && r.low > 0.0 ? " (or 0)" : "");
     }
 
-    // "6.2 Pa is outside ...: did you mean 6.2e+06 Pa (MPa given as Pa)?"
+    // "6.2 Pa is outside ...: did you mean 6.2e+06 Pa (MPa given as Pa)?". Every slip
+    // that lands in the range is offered: a wide range (Young's modulus of any material)
+    // holds both 2e8 and 2e11 for a given 200, and only the user knows which was meant.
     std::string
     problem_text(const Range &r, const double x)
     {
       std::string text = with_unit(x, r.unit) + " is outside the plausible range " + range_text(r);
+      std::string offers;
       for (int i = 0; i < r.n_slips; ++i)
         if (const double y = x * r.slips[i].factor; std::abs(y) >= r.low && std::abs(y) <= r.high)
-          {
-            text += ": did you mean " + with_unit(y, r.unit) + " (" + r.slips[i].name + ")?";
-            break;
-          }
-      return text;
+          offers += (offers.empty() ? "" : " or ") + with_unit(y, r.unit) + " (" + r.slips[i].name + ")";
+      return offers.empty() ? text : text + ": did you mean " + offers + "?";
     }
   } // namespace
 

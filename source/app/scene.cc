@@ -130,6 +130,35 @@ namespace rc_fdem::app
 
 
 
+    // Entries that were renamed or replaced: a scene written for an earlier version
+    // gets the new name and how to convert, not just "no entry with name <...>".
+    struct RenamedEntry
+    {
+      const char *old_name, *new_name, *how;
+    };
+    const RenamedEntry renamed_entries[] = {
+      {"Maximum strength factor change per step", "Maximum strength factor rate",
+       "a rate per unit time [1/s] instead of a change per step, so that the limit does not depend on dt: "
+       "the old value divided by the run's dt (the old default 1e-3 at dt = 8e-8 s is the new default 1.25e4 1/s)"},
+    };
+
+    // deal.II's "No entry with name <X> was declared ...", with the replacement of X
+    // when X was renamed.
+    std::string
+    with_renamed_hint(const std::string &message)
+    {
+      const std::string key = "No entry with name <";
+      const auto        at  = message.find(key);
+      if (at == std::string::npos)
+        return message;
+      const auto        close = message.find('>', at + key.size());
+      const std::string name  = message.substr(at + key.size(), close == std::string::npos ? 0 : close - at - key.size());
+      for (const auto &r : renamed_entries)
+        if (name == r.old_name)
+          return message + " '" + r.old_name + "' was replaced by '" + r.new_name + "': " + r.how + ".";
+      return message;
+    }
+
     void
     parse_file(ParameterHandler &prm, const std::string &file, const bool skip_undefined)
     {
@@ -147,7 +176,7 @@ namespace rc_fdem::app
         }
       catch (const dealii::ExceptionBase &e)
         {
-          throw InputError(file, "", deal_ii_message(e));
+          throw InputError(file, "", with_renamed_hint(deal_ii_message(e)));
         }
     }
 

@@ -142,6 +142,65 @@ namespace rc_fdem::app
     });
   }
 
+  std::optional<SceneLine>
+  where_set(const std::string &file, const std::string &path)
+  {
+    std::optional<SceneLine> found;
+    std::vector<std::string> open; // the open subsections
+    for_each_line(file, [&](const Line &l) {
+      std::string prefix;
+      for (const auto &p : open)
+        prefix += p + "/";
+      const std::string &here = l.text;
+      if (here.rfind("subsection ", 0) == 0)
+        {
+          open.push_back(collapsed(here.substr(11)));
+          if (!found && prefix + open.back() == path)
+            found = SceneLine{l.file, l.number};
+        }
+      else if (here == "end")
+        {
+          if (!open.empty())
+            open.pop_back();
+        }
+      else if (here.rfind("set ", 0) == 0 && !found)
+        {
+          const auto eq = here.find('=');
+          if (prefix + collapsed(here.substr(4, eq == std::string::npos ? std::string::npos : eq - 4)) == path)
+            found = SceneLine{l.file, l.number};
+        }
+    });
+    return found;
+  }
+
+  InputError
+  pointing_into_fragment(const InputError &e, const std::string &file)
+  {
+    if (e.file != file || e.entry.empty())
+      return e;
+    // "Bar top/Start point, End point" names two entries: the first one locates them
+    std::string path = e.entry;
+    if (const auto slash = path.rfind('/'), comma = path.find(", ", slash == std::string::npos ? 0 : slash);
+        comma != std::string::npos)
+      path.erase(comma);
+    std::optional<SceneLine> at;
+    try
+      {
+        at = where_set(file, path);
+        // a missing entry: the subsection that lacks it
+        if (const auto slash = path.rfind('/'); !at && slash != std::string::npos)
+          at = where_set(file, path.substr(0, slash));
+      }
+    catch (const InputError &)
+      {
+        return e; // an unreadable fragment: the original error says enough
+      }
+    if (!at || at->file == file)
+      return e;
+    return InputError(file + ", included fragment " + at->file + " line " + std::to_string(at->line), e.entry,
+                      e.problem);
+  }
+
   std::vector<std::string>
   top_level_subsections(const std::string &file)
   {

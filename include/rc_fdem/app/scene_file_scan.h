@@ -1,5 +1,8 @@
 #pragma once
 
+#include <rc_fdem/base/input_error.h>
+
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,30 @@ namespace rc_fdem::app
    */
   std::vector<std::string>
   top_level_subsections(const std::string &file);
+
+  /** A place in a scene file or in one of the fragments it includes. */
+  struct SceneLine
+  {
+    std::string  file;
+    unsigned int line;
+  };
+
+  /**
+   * Where the scene `file` sets the entry `path` ("Steel stirrup/Yield stress") or
+   * opens the subsection `path` ("Body beam"), itself or in a fragment it includes;
+   * nullopt if it does neither (the entry took its default).
+   */
+  std::optional<SceneLine>
+  where_set(const std::string &file, const std::string &path);
+
+  /**
+   * The error `e` about the scene `file`, pointing into the included fragment when
+   * the entry it names is set there (the checks after parsing know only the scene
+   * they read): "error in ss2a.prm, included fragment saatci_common.prm line 118,
+   * entry ...". Any other error is returned as it is.
+   */
+  InputError
+  pointing_into_fragment(const InputError &e, const std::string &file);
 
   /**
    * 'include <fragment>' lines: a relative fragment path is taken relative to the
