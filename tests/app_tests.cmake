@@ -175,6 +175,9 @@ rc_app_refused(io.absurd_value io 1 absurd_value.prm ""
                [[entry 'Material concrete/Young's modulus': '1e300' is no plausible value]])
 rc_app_refused(io.element_size_huge io 1 element_size_huge.prm ""
                [[entry 'Body block/Element size': '1e300' is no plausible value]])
+rc_app_refused(io.bar_area_huge io 1 bar_area_huge.prm ""
+               [[entry 'Bar main/Bar area': '1e300' is no plausible value: 1e\+300 is beyond any physical quantity of a scene]])
+set_tests_properties(app.io.bar_area_huge PROPERTIES LABELS "io;rebar")
 rc_app_refused(io.element_size_larger_than_body io 1 element_size_larger_than_body.prm ""
                [[entry 'Body block/Element size': 50 m is larger than the rectangle itself \(0\.2 x 0\.1 m\)]])
 rc_app_refused(io.element_size_tiny io 1 element_size_tiny.prm ""
@@ -200,6 +203,14 @@ rc_app_refused(io.duplicate_entry io 1 duplicate_entry.prm ""
 rc_app_refused(io.fixed_fracturing io 1 fixed_fracturing.prm ""
                [[entry 'Body block/Role': a support is fixed in space \(rigid\), but its material 'concrete' fractures]])
 set_tests_properties(app.io.fixed_fracturing PROPERTIES LABELS "io;fracture")
+# More overlaps (a rigid support reaching into the block, two coinciding bodies) and a
+# pin far from the body (issue 13, items 2 and 3).
+rc_app_refused(io.overlap_support io 1 overlap_support.prm ""
+               [[entry 'Body block, Body support': bodies 'block' and 'support' overlap, by up to 0\.02 m near \([^)]*\); bodies may touch but not overlap]])
+rc_app_refused(io.overlap_coinciding io 1 overlap_coinciding.prm ""
+               [[entry 'Body block, Body copy': bodies 'block' and 'copy' overlap, by up to 0\.035[0-9]* m near \([^)]*\); bodies may touch but not overlap]])
+rc_app_refused(io.pin_far io 1 pin_far.prm ""
+               [[entry 'Constraint base/Point': the vertex nearest to \(100 100\) is at \(0\.2 0\.1\), 141\.[0-9]* m away, farther than the size of the triangle there \(0\.07[0-9]* m\): the point lies outside the bodies]])
 
 # Plausible ranges of dimensioned entries, with the likely unit slip (issue 13, item 3).
 rc_app_refused(io.implausible_tensile_strength io 1 implausible_tensile_strength.prm ""
@@ -217,6 +228,24 @@ rc_app_refused(io.renamed_entry io 1 renamed_entry.prm ""
                [=[Line <22> of file <[^>]*renamed_entry\.prm>: No entry with name <Maximum strength factor change per step> was declared in the current subsection\. 'Maximum strength factor change per step' was replaced by 'Maximum strength factor rate': a rate per unit time \[1/s\]]=])
 rc_app_refused(io.compressive_below_tensile io 1 compressive_below_tensile.prm ""
                [[entry 'Material concrete/Compressive strength': 2e\+06 Pa is below the tensile strength 3e\+06 Pa of the material]])
+# The other unit slips and absurd values of issue 13, item 2 (one entry each).
+rc_app_refused(io.implausible_compressive_strength io 1 implausible_compressive_strength.prm ""
+               [[entry 'Material concrete/Compressive strength': 47 Pa is outside the plausible range 1e\+06 to 3e\+08 Pa: did you mean 4\.7e\+07 Pa \(MPa given as Pa\)\?]])
+rc_app_refused(io.implausible_yield_stress io 1 implausible_yield_stress.prm ""
+               [[entry 'Steel steel/Yield stress': 464 Pa is outside the plausible range 1e\+08 to 3e\+09 Pa \(or 0\): did you mean 4\.64e\+08 Pa \(MPa given as Pa\)\?]])
+rc_app_refused(io.implausible_steel_modulus io 1 implausible_steel_modulus.prm ""
+               [[entry 'Steel steel/Elastic modulus': 200 Pa is outside the plausible range 1e\+10 to 5e\+11 Pa: did you mean 2e\+11 Pa \(GPa given as Pa\)\?]])
+rc_app_refused(io.implausible_bar_diameter io 1 implausible_bar_diameter.prm ""
+               [[entry 'Bar main/Bar diameter': 29\.9 m is outside the plausible range 0\.001 to 0\.1 m \(or 0\): did you mean 0\.0299 m \(mm given as m\)\?]])
+foreach(t implausible_yield_stress implausible_steel_modulus implausible_bar_diameter)
+  set_tests_properties(app.io.${t} PROPERTIES LABELS "io;rebar")
+endforeach()
+rc_app_refused(io.implausible_body_mass io 1 implausible_body_mass.prm ""
+               [[entry 'Body block/Mass': 211000 kg is outside the plausible range 0\.001 to 100000 kg \(or 0\): did you mean 211 kg \(g given as kg\)\?]])
+rc_app_refused(io.implausible_contact_friction io 1 implausible_contact_friction.prm ""
+               [[entry 'Contact/Friction coefficient': 100 is outside the plausible range 0 to 2 \(to run it anyway: 'set Allow implausible values = true' in subsection Model\)]])
+rc_app_refused(io.implausible_joint_friction io 1 implausible_joint_friction.prm ""
+               [[entry 'Material concrete/Friction coefficient': 100 is outside the plausible range 0 to 2 \(to run it anyway: 'set Allow implausible values = true' in subsection Model\)]])
 rc_app_test(io.allowed_implausible io check_cli.cmake -DMODE=run -DSCENE=${RC_APP_BAD}/allowed_implausible.prm
             [[-DEXPECT_REGEX=allowed outside its plausible range \('Model/Allow implausible values'\): Model/Thickness: 250 m is outside]])
 
@@ -371,6 +400,20 @@ rc_app_test(performance.effect_costs_elastic performance check_effect_costs.cmak
             "-DEXPECTED=set-up|triangles (elastic|elastic bond joints|energy ledger|output"
             "-DABSENT=fracture|bars|contact|aggregate|settling")
 set_tests_properties(app.performance.effect_costs PROPERTIES PROCESSORS 2)
+
+# ------------------------------------------------------------------ convergence
+# Mesh objectivity of the Toronto impact (issue 16, doc/mesh_convergence.md): the SS2a first
+# impact to 9 ms on the 35 and 25 mm unstructured meshes; the peak midspan deflection must
+# agree within 5 %. Measured: 15.79 / 16.31 mm (3.2 %); with the paper's crack spacing h / 2
+# it was 19.71 / 18.11 mm (8.8 %), with the strength factor capped per step 26.0 / 18.1 mm.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME app.convergence.ss2a_peak_deflection
+           COMMAND /usr/bin/python3 ${RC_APP_SCRIPTS}/check_mesh_convergence.py $<TARGET_FILE:rc_fdem>
+                   ${RC_APP_WORK}/convergence.ss2a_peak_deflection midspan_deflection 0.05 2e-3
+                   ${RC_APP_SCENES}/convergence_ss2a/h35mm.prm ${RC_APP_SCENES}/convergence_ss2a/h25mm.prm)
+  set_tests_properties(app.convergence.ss2a_peak_deflection PROPERTIES LABELS "convergence" TIMEOUT 1500
+                       PROCESSORS 2)
+endif()
 
 # ------------------------------------------------------------------ pictures
 # The crack pictures (scripts/crack_pictures.py, doc/output.md), driven by
