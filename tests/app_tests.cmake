@@ -253,8 +253,8 @@ rc_app_test(io.allowed_implausible io check_cli.cmake -DMODE=run -DSCENE=${RC_AP
 rc_app_test(io.preserve_output io preserve_output.cmake -DSCENE_DIR=${RC_APP_BAD})
 # Only folders rc_fdem wrote (marker .rc_fdem-output) are replaced; a lock keeps runs
 # apart (tests/scripts/output_folder.cmake describes each case).
-foreach(case user_file foreign_folder added_file trailing_slash dot scene_folder device
-             parent_is_file lock_held stale_lock rerun)
+foreach(case user_file foreign_folder other_results added_file trailing_slash dot scene_folder
+             device virtual_fs parent_is_file lock_held stale_lock rerun)
   rc_app_test(io.output_folder.${case} io output_folder.cmake -DSCENE=${RC_APP_BAD}/valid.prm
               -DCASE=${case})
 endforeach()

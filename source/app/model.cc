@@ -8,6 +8,7 @@
 #include <deal.II/base/function_parser.h>
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,6 +16,16 @@ namespace rc_fdem::app
 {
   namespace
   {
+    // 4 significant digits, whatever the size: "4021", "3.162e-08" (a wave of 0.00003 m/s
+    // must not print as 0)
+    std::string
+    significant(const double x)
+    {
+      std::ostringstream out;
+      out << std::setprecision(4) << x;
+      return out.str();
+    }
+
     void
     build_triangles(const Scene &scene, Model &model)
     {
@@ -293,8 +304,7 @@ namespace rc_fdem::app
                 throw InputError(scene.file, entry,
                                  where.str() + ": faster than the dilatational wave of " +
                                    scene.materials[body.material].name + " (" +
-                                   std::to_string(int(std::round(wave))) +
-                                   " m/s), beyond what the model can represent");
+                                   significant(wave) + " m/s), beyond what the model can represent");
               }
         }
     }

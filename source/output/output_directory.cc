@@ -7,6 +7,9 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <linux/magic.h>
+#include <sys/statfs.h>
+#include <sys/statvfs.h>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -244,6 +247,17 @@ namespace rc_fdem::output
     if (fs::is_directory(parent, ec) && ::access(parent.c_str(), W_OK | X_OK) != 0)
       throw InputError(scene_file, entry,
                        "cannot write into '" + parent.string() + "': " + std::strerror(errno));
+    // access() asks only the permissions: a read-only mount or the kernel's /proc and
+    // /sys refuse a new folder even to root, which --validate must say before the run
+    if (struct statfs fs_info; fs::is_directory(parent, ec) && ::statfs(parent.c_str(), &fs_info) == 0)
+      {
+        const bool virtual_fs = fs_info.f_type == PROC_SUPER_MAGIC || fs_info.f_type == SYSFS_MAGIC;
+        if (virtual_fs || (fs_info.f_flags & ST_RDONLY))
+          throw InputError(scene_file, entry,
+                           "cannot write into '" + parent.string() + "': it lies on " +
+                             (virtual_fs ? "the kernel's virtual file system (/proc or /sys)" :
+                                           "a file system mounted read-only"));
+      }
   }
 
   void

@@ -9,6 +9,11 @@
 #   user_file        run/out/result is a file of the user: exit 1 naming the path and
 #                    'Output/Directory'; the file is unchanged, nothing is written.
 #   foreign_folder   run/out/result is a folder holding notes.txt: the same.
+#   other_results    Directory = out, and run/out holds only another run's output folder
+#                    (out/other, with its marker): the same, out/other unchanged.
+#   virtual_fs       Directory = /proc/rc_fdem_test/result (no folder can be made there,
+#                    even by root): exit 1 naming the kernel's virtual file system, also
+#                    with --validate.
 #   added_file       run/out/result is an earlier run's output to which the user added
 #                    notes.txt: the same (the marker does not list notes.txt).
 #   trailing_slash   Directory = out/result/ : exit 0, results in run/out/result, nothing
@@ -67,6 +72,22 @@ elseif(CASE STREQUAL "foreign_folder")
   file(WRITE "${result}/notes.txt" "the user's notes: must survive\n")
   rc_snapshot("${run_dir}" before)
   expect_refused("${scene}" "'out/result' is a folder that rc_fdem did not write" "${before}")
+
+elseif(CASE STREQUAL "other_results")
+  write_scene("out/other" scene)
+  rc_run(r "${run_dir}" --threads 1 "${scene}")
+  rc_expect_status(r 0)
+  write_scene("out" scene)
+  rc_snapshot("${run_dir}" before)
+  expect_refused("${scene}" "'out' is a folder that rc_fdem did not write" "${before}")
+
+elseif(CASE STREQUAL "virtual_fs")
+  write_scene("/proc/rc_fdem_test/result" scene)
+  set(what "cannot write into '/proc': it lies on the kernel's virtual file system")
+  rc_run(v "${run_dir}" --validate "${scene}")
+  rc_expect_status(v 1)
+  rc_expect_match(stderr "${v_stderr}" "${what}")
+  expect_refused("${scene}" "${what}" "")
 
 elseif(CASE STREQUAL "added_file")
   write_scene("out/result" scene)
