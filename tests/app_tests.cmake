@@ -415,6 +415,24 @@ if(EXISTS /usr/bin/python3)
                        PROCESSORS 2)
 endif()
 
+# ------------------------------------------------------------------ bearings
+# Supports and hold-downs held by pins and rollers let the beam turn on them (issue 14,
+# item 1; tests/scripts/check_bearings.py states the figures): the first mode's period on
+# pinned blocks matches the beam pinned at its soffit, fixed blocks clamp the ends.
+rc_app_refused(bearings.not_a_support io 1 bearing_not_support.prm ""
+               [[entry 'Body block/Bearing': a pin bearing holds a support or a hold-down; this body's role is deformable]])
+rc_app_refused(bearings.without_point io 1 bearing_without_point.prm ""
+               [[entry 'Body left_support/Bearing point': missing: a pin bearing needs the point at which the body is held]])
+rc_app_refused(bearings.point_far io 1 bearing_point_far.prm ""
+               [[entry 'Body left_support/Bearing point': the vertex nearest to \(-0\.9 -5\) is at \(-0\.9 -0\.05\), 4\.95 m away, farther than the size of the triangle there]])
+if(EXISTS /usr/bin/python3)
+  add_test(NAME app.bearings.free_rotation
+           COMMAND /usr/bin/python3 ${RC_APP_SCRIPTS}/check_bearings.py $<TARGET_FILE:rc_fdem>
+                   ${RC_APP_WORK}/bearings.free_rotation ${RC_APP_SCENES}/bearings)
+  set_tests_properties(app.bearings.free_rotation PROPERTIES LABELS "elastic;contact" TIMEOUT 600
+                       PROCESSORS 2)
+endif()
+
 # ------------------------------------------------------------------ pictures
 # The crack pictures (scripts/crack_pictures.py, doc/output.md), driven by
 # tests/scripts/check_crack_pictures.py with the system python (which runs the script at

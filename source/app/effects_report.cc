@@ -33,9 +33,9 @@ namespace rc_fdem::app
           case BodyRole::impact_plate:
             return "impact plate";
           case BodyRole::support:
-            return "support, fixed";
+            return "support, ";
           case BodyRole::hold_down:
-            return "hold-down, fixed";
+            return "hold-down, ";
           default:
             return "deformable";
         }
@@ -52,8 +52,14 @@ namespace rc_fdem::app
     for (const auto &b : scene.bodies)
       {
         const auto &m = scene.materials[b.material];
+        // supports and hold-downs: how they are held
+        std::string role = role_name(b.role);
+        if (b.supports())
+          role += b.bearing == Bearing::fixed ? std::string("fixed") :
+                                                format("%s bearing at (%g, %g)", b.bearing == Bearing::pin ? "pin" : "roller",
+                                                       b.bearing_point[0], b.bearing_point[1]);
         out += format("      body %s: %s, material %s (E = %.4g Pa, nu = %g, density %g kg/m^3)%s\n",
-                      b.name.c_str(), role_name(b.role), m.name.c_str(), m.young_modulus,
+                      b.name.c_str(), role.c_str(), m.name.c_str(), m.young_modulus,
                       m.poisson_ratio, m.density,
                       b.mass > 0.0 ? format(", mass %g kg", b.mass).c_str() : "");
       }

@@ -250,7 +250,8 @@ namespace rc_fdem::app
      */
     void
     check_snap_distance(const loading::NodeSelector &selector, const std::vector<unsigned int> &nodes,
-                        const Model &model, const std::string &file, const std::string &section)
+                        const Model &model, const std::string &file, const std::string &section,
+                        const std::string &entry = "Point")
     {
       if (selector.kind != loading::NodeSelector::Kind::nearest_vertex || nodes.empty())
         return;
@@ -273,7 +274,7 @@ namespace rc_fdem::app
               << " " << mesh.reference_y[i] << "), " << distance
               << " m away, farther than the size of the triangle there (" << size
               << " m): the point lies outside the bodies";
-      throw InputError(file, section + "/Point", problem.str());
+      throw InputError(file, section + "/" + entry, problem.str());
     }
 
     void
@@ -333,7 +334,24 @@ namespace rc_fdem::app
         c.apply(model.mesh, model.state, scene.file, "Constraint " + c.name);
         check_snap_distance(c.selector, c.nodes, model, scene.file, "Constraint " + c.name);
       }
-    // supports and hold-downs: fixed in space, rigid
+    // pin and roller bearings: the body is elastic, held at one vertex (every copy of
+    // it) like a constraint, so what it bears can turn on it (and slide on a roller)
+    for (unsigned int b = 0; b < scene.bodies.size(); ++b)
+      if (const Body &body = scene.bodies[b]; body.bearing != Bearing::fixed)
+        {
+          loading::Constraint held;
+          held.name           = body.name + " bearing";
+          held.selector.kind  = loading::NodeSelector::Kind::nearest_vertex;
+          held.selector.point = body.bearing_point;
+          held.selector.body  = int(b);
+          held.constrain_x    = body.bearing == Bearing::pin;
+          held.constrain_y    = true;
+          const std::string section = "Body " + body.name;
+          held.apply(model.mesh, model.state, scene.file, section);
+          check_snap_distance(held.selector, held.nodes, model, scene.file, section, "Bearing point");
+          model.constraints.push_back(std::move(held));
+        }
+    // supports and hold-downs with a fixed bearing: fixed in space, rigid
     for (unsigned int i = 0; i < model.mesh.n_nodes(); ++i)
       if (scene.bodies[model.mesh.triangle_body[i % model.mesh.n_triangles]].fixed())
         {

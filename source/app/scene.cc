@@ -6,6 +6,7 @@
 #include <rc_fdem/base/input_error.h>
 
 #include <deal.II/base/function_parser.h>
+#include <deal.II/base/utilities.h>
 
 // boost's property tree includes boost/bind.hpp, which asks for this (or prints a note)
 #define BOOST_BIND_GLOBAL_PLACEHOLDERS
@@ -122,6 +123,16 @@ namespace rc_fdem::app
                         "immobile), carrying loads only through contact. drop-weight: a "
                         "deformable body whose density follows from 'Mass'. deformable, impact "
                         "plate: ordinary bodies.");
+      prm.declare_entry("Bearing", "fixed", Patterns::Selection("fixed|pin|roller"),
+                        "Supports and hold-downs: how the body is held. fixed: a rigid block "
+                        "fixed in space (it clamps what it bears where it touches over a "
+                        "width). pin: an elastic body held in x and y at the vertex nearest "
+                        "to 'Bearing point', free to turn about it; roller: held there in y "
+                        "only, free to turn and to slide in x.");
+      prm.declare_entry("Bearing point", "0, 0", Patterns::List(Patterns::Double(), 2, 2, ","),
+                        "Pin or roller bearing: the point x, y [m] (in the scene, after "
+                        "'Offset') whose nearest vertex of the body is held, e.g. the bottom "
+                        "centre of a support block or the top centre of a hold-down.");
       prm.declare_entry("Mass", "0", Patterns::Double(0.0),
                         "Mass of the body [kg]; its material's density is replaced by mass / "
                         "(area x thickness). 0: from the density. Required for a drop-weight.");
@@ -576,6 +587,20 @@ namespace rc_fdem::app
                     role == "hold-down"    ? BodyRole::hold_down :
                                              BodyRole::deformable;
         body.mass = prm.get_double("Mass");
+        {
+          const std::string bearing = prm.get("Bearing");
+          body.bearing = bearing == "pin" ? Bearing::pin : bearing == "roller" ? Bearing::roller : Bearing::fixed;
+          if (body.bearing != Bearing::fixed && !body.supports())
+            throw InputError(file, section + "/Bearing",
+                             "a " + bearing + " bearing holds a support or a hold-down; this body's role is " +
+                               role);
+          const auto xy = dealii::Utilities::string_to_double(
+            dealii::Utilities::split_string_list(prm.get("Bearing point"), ','));
+          body.bearing_point = dealii::Point<2>(xy[0], xy[1]);
+          if (body.bearing != Bearing::fixed && where_set(file, section + "/Bearing point") == std::nullopt)
+            throw InputError(file, section + "/Bearing point",
+                             "missing: a " + bearing + " bearing needs the point at which the body is held");
+        }
         if (body.role == BodyRole::drop_weight && body.mass <= 0.0)
           throw InputError(file, section + "/Mass", "a drop-weight needs its mass (> 0 kg)");
         if (body.fixed() && scene.fracture[body.material].enabled)

@@ -38,6 +38,19 @@ namespace rc_fdem::app
     hold_down
   };
 
+  /**
+   * How a support or hold-down is held: as a rigid block fixed in space, or as an
+   * elastic block held at one vertex, so that the beam it bears can rotate on it (pin:
+   * held in x and y) and also slide (roller: held in y only), as a test rig's pins,
+   * rollers and hold-down yokes let it.
+   */
+  enum class Bearing
+  {
+    fixed,
+    pin,
+    roller
+  };
+
   /** One body: a mesh region with a material, an initial velocity and a role. */
   struct Body
   {
@@ -47,11 +60,20 @@ namespace rc_fdem::app
     std::string          initial_velocity = "0; 0"; // muparser expressions of x, y (m/s)
     BodyRole             role = BodyRole::deformable;
     double               mass = 0.0; // kg; 0: from the material's density
+    Bearing              bearing = Bearing::fixed; // supports and hold-downs only
+    dealii::Point<2>     bearing_point;            // m; the vertex held by a pin or roller
 
+    bool
+    supports() const
+    {
+      return role == BodyRole::support || role == BodyRole::hold_down;
+    }
+
+    /** Rigid and immobile: a support or hold-down with a fixed bearing. */
     bool
     fixed() const
     {
-      return role == BodyRole::support || role == BodyRole::hold_down;
+      return supports() && bearing == Bearing::fixed;
     }
   };
 
