@@ -62,6 +62,12 @@ arguments.add_argument("--structured", action="store_true",
                        "the same diagonal; for comparison) instead of the Gmsh meshes")
 arguments.add_argument("--structured-steel", action="store_true",
                        help="the Gmsh mesh for the beam only; the steel bodies as rectangles")
+arguments.add_argument("--supports", choices=("fixed", "as-built"), default="fixed",
+                       help="fixed: the supports and hold-downs are rigid blocks fixed in space "
+                       "(they clamp the beam ends over their width); as-built: elastic steel "
+                       "blocks on the bearings of the test rig, a pin under the left support and "
+                       "a roller under the right one, the hold-downs on rollers at their tops, so "
+                       "that the beam can turn on them and slide but not lift")
 arguments.add_argument("--shipped", action="store_true",
                        help="write parameters/saatci_common.prm and parameters/ss1a.prm, ss2a.prm, "
                        "ss3a.prm (the three impacts of each test)")
@@ -239,6 +245,19 @@ else:
     interlock_entries = "  set Aggregate interlock     = false\n"
 
 measured = MEASURED[name]
+# How the supports and hold-downs are held (Body/Bearing): the test rig had a pin and a
+# roller under the beam and hold-down yokes over it (shared/data/saatci2009/common_inputs.csv)
+if args.supports == "as-built":
+    supports_comment = ("100 mm wide elastic steel blocks held as the test rig's\n# bearings: a pin "
+                        "under the left support, a roller under the right one, rollers at\n# the "
+                        "hold-downs' tops (stiff yokes, no pre-tension assumed)")
+    bearings = {"left_support": ("pin", "-1.5, -0.05"), "right_support": ("roller", "1.5, -0.05"),
+                "left_hold": ("roller", "-1.5, 0.46"), "right_hold": ("roller", "1.5, 0.46")}
+    bearing_entries = {body: f"  set Bearing       = {kind}\n  set Bearing point = {point}\n"
+                       for body, (kind, point) in bearings.items()}
+else:
+    supports_comment = "fixed 100 mm wide steel blocks"
+    bearing_entries = {body: "" for body in ("left_support", "right_support", "left_hold", "right_hold")}
 E_c_GPa = concrete["E_c"] / 1e9
 f_c_MPa, f_t_MPa = concrete["f_c"] / 1e6, specimen["f_t"] / 1e6
 c_MPa = 2 * f_t_MPa
@@ -252,7 +271,7 @@ scene = f"""# Toronto drop-weight test {name} (Saatci & Vecchio 2009), first imp
 # thickness = beam width. Data: ../shared/data/saatci2009 (confidence noted there).
 # Modelling choices this file makes (not test data): the drop-weight is a 300 x 200 mm
 # steel block of the given mass, starting 1 mm above the plate; supports and
-# hold-downs are fixed 100 mm wide steel blocks; friction 0.3 at every contact;
+# hold-downs are {supports_comment}; friction 0.3 at every contact;
 # E_c = 2 f_c / eps_0; G_f = 73 f_c^0.18 (fib MC 2010); c = 2 f_t; viscous damping 5e5 Pa s;
 # eps_sh, eps_u of the steels assumed; crack spacing of the bars 0.18 m (fib MC 2010,
 # doc/theory/reinforcement.md 2.5);
@@ -325,22 +344,22 @@ subsection Body weight
 subsection Body left_support
   set Material  = steel
   set Role      = support
-{body_entries["left_support"]}end
+{bearing_entries["left_support"]}{body_entries["left_support"]}end
 
 subsection Body right_support
   set Material  = steel
   set Role      = support
-{body_entries["right_support"]}end
+{bearing_entries["right_support"]}{body_entries["right_support"]}end
 
 subsection Body left_hold
   set Material  = steel
   set Role      = hold-down
-{body_entries["left_hold"]}end
+{bearing_entries["left_hold"]}{body_entries["left_hold"]}end
 
 subsection Body right_hold
   set Material  = steel
   set Role      = hold-down
-{body_entries["right_hold"]}end
+{bearing_entries["right_hold"]}{body_entries["right_hold"]}end
 
 subsection Probe midspan_deflection
   set Selector  = nearest vertex
