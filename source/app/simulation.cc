@@ -422,7 +422,13 @@ namespace rc_fdem::app
                    m.critical.limited_by_joint        ? "the joint penalty" :
                                                         "the triangles")
                << " at a node of body '" << limiting_body << "' at (" << m.mesh.reference_x[limiting]
-               << ", " << m.mesh.reference_y[limiting] << ") m)\n"
+               << ", " << m.mesh.reference_y[limiting] << ") m"
+               << (m.critical.damping_factor < 0.995 ?
+                     "; viscous damping shortens the bound there to " +
+                       std::to_string(int(std::round(100.0 * m.critical.damping_factor))) +
+                       " % of its undamped value" :
+                     std::string())
+               << ")\n"
                << (dt > m.critical.dt_critical ?
                      "  warning: dt exceeds dt_critical ('Time/Safety factor' above 1): stability is "
                      "not guaranteed; the energy residual bound stops a run that goes unstable\n" :

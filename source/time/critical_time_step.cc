@@ -103,9 +103,12 @@ namespace rc_fdem
           const double xi     = 0.5 * damping[dof(node, comp)] / m / omega;
           const double dt     = 2.0 / omega * (std::sqrt(1.0 + xi * xi) - xi);
           if (dt < result.dt_critical)
-            result = {dt, omega, node,
+            result = {dt,
+                      omega,
+                      node,
                       joint_part[dof(node, comp)] > std::max(stiffness[dof(node, comp)], extra),
-                      extra > std::max(stiffness[dof(node, comp)], joint_part[dof(node, comp)])};
+                      extra > std::max(stiffness[dof(node, comp)], joint_part[dof(node, comp)]),
+                      std::sqrt(1.0 + xi * xi) - xi};
         }
     return result;
   }

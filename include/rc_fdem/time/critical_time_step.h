@@ -16,6 +16,7 @@ namespace rc_fdem
     unsigned int limiting_node;   // where the bound is reached
     bool         limited_by_joint;
     bool         limited_by_force_passes = false;
+    double       damping_factor          = 1.0; // dt_critical / (2 / omega_max): the viscous term's share
   };
 
   /**
