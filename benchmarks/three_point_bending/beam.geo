@@ -6,6 +6,7 @@
 // that the mesh has a straight path of edges (joints) along the ligament.
 // Make the .msh (committed; CI does not need gmsh):
 //   gmsh -2 -format msh22 -setnumber h_fine 0.00125 -o beam_h1.25.msh beam.geo
+//   (h_fine 0.0025 for beam_h2.5.msh, 0.000625 for beam_h0.625.msh)
 If (!Exists(h_fine))
   h_fine = 0.00125;
 EndIf
