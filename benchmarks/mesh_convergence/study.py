@@ -13,7 +13,8 @@ usage: study.py [--specimen SS2a] [--end-time 0.009] [--sizes 0.05,0.035,0.025]
 Each run is one thread (results do not depend on the thread count) and `--jobs` run side by
 side. A run whose output folder already has a summary.json is not run again, so the study can
 be extended or resumed; the table is printed from all runs found. Variants (scene entries
-overridden, subsection -> entry -> value) are in VARIANTS below.
+overridden, subsection -> entry -> value, by override of ../scene_edit.py) are in VARIANTS
+below.
 
 --table reads finished run folders only (scene.prm, out/history.csv, out/summary.json) and
 prints the same tables, with the energies, the deflection and the force peaks at or up to
@@ -23,7 +24,9 @@ crack spacing of the finest run."""
 import argparse, concurrent.futures, csv, json, math, os, re, subprocess, sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import convergence  # noqa: E402  (beside this file)
+from scene_edit import override  # noqa: E402  (benchmarks/scene_edit.py)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -55,42 +58,6 @@ VARIANTS = {
     "elastic_steel": {"Steel longitudinal": {"Yield stress": "4640e6", "Ultimate stress": "6300e6"},
                       "Steel stirrup": {"Yield stress": "6050e6", "Ultimate stress": "6520e6"}},
 }
-
-
-def override(text, changes):
-    """The scene text with `set` entries replaced (or added) in the named subsections
-    ("" is the top level)."""
-    lines = text.splitlines(keepends=True)
-    out, stack, done = [], [], set()
-    def pending(section):
-        return [(k, v) for k, v in changes.get(section, {}).items() if (section, k) not in done]
-    for line in lines:
-        s = line.strip()
-        section = " ".join(stack)
-        if s.startswith("subsection "):
-            stack.append(s[len("subsection "):].strip())
-        elif s == "end" and stack:
-            for k, v in pending(section):
-                out.append(f"  set {k} = {v}\n")
-                done.add((section, k))
-            stack.pop()
-        elif s.startswith("set ") and "=" in s:
-            key = s[4:].split("=", 1)[0].strip()
-            if key in changes.get(section, {}):
-                indent = line[:len(line) - len(line.lstrip())]
-                out.append(f"{indent}set {key} = {changes[section][key]}\n")
-                done.add((section, key))
-                continue
-        out.append(line)
-    for sec, entries in changes.items():
-        missing = [k for k in entries if (sec, k) not in done]
-        if not missing:
-            continue
-        if sec == "":
-            out[0:0] = [f"set {k} = {entries[k]}\n" for k in missing]
-        else:
-            out.append(f"\nsubsection {sec}\n" + "".join(f"  set {k} = {entries[k]}\n" for k in missing) + "end\n")
-    return "".join(out)
 
 
 def scene_for(args, size, variant):

@@ -7,7 +7,10 @@ that effect's share, and the effect must be missing from their table.
 
   effects_off.py [END_TIME] [--threads N] [--work DIR]    (default 0.001 s, 2 threads)
 
-Writes only into the work folder (default benchmarks/speed/work-effects). doc/performance.md.
+Writes only into the work folder (default benchmarks/speed/work-effects): per variant a
+folder with its copies of ss2a.prm and saatci_common.prm (write_scene, which runs nothing:
+each entry set only in its own subsection, by ../scene_edit.py) and the simulator's output.
+doc/performance.md.
 """
 import argparse
 import json
@@ -15,10 +18,17 @@ import os
 import re
 import shutil
 import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from scene_edit import entries, override  # noqa: E402  (benchmarks/scene_edit.py)
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.normpath(os.path.join(here, "..", ".."))
 program = os.path.join(root, "build", "rc_fdem")
+# ss2a.prm (its concrete and stirrups, 'include saatci_common.prm') and the file it includes
+# (contact, time, gravity, the longitudinal bars): each variant edits both copies
+SCENE_FILES = ("ss2a.prm", "saatci_common.prm")
 
 
 def drop_bars(text):
@@ -26,38 +36,53 @@ def drop_bars(text):
     return re.sub(r"^subsection Bar .*?^end\s*$\n?", "", text, flags=re.M | re.S)
 
 
-def set_entry(name, value):
-    return lambda text: re.sub(rf"^(\s*set {re.escape(name)}\s*=).*$", rf"\g<1> {value}", text, flags=re.M)
-
-
+# per variant the entries it sets (subsection -> entry -> value, scene_edit.override: only
+# the named subsection's entry, in whichever of the two files has it), or a function of the
+# text of each file
 VARIANTS = [
-    ("as shipped", []),
-    ("no strain-rate effect", [set_entry("Strain rate effect", "false")]),
-    ("no aggregate interlock", [set_entry("Aggregate interlock", "false")]),
-    ("no viscous damping", [set_entry("Viscous damping", "0")]),
-    ("no gravity", [set_entry("Gravity", "false")]),
-    ("no friction", [set_entry("Friction coefficient", "0")]),  # saatci_common.prm: contact only
-    ("no bars", [drop_bars]),
-    ("no fracture", [set_entry("Fracture", "false"), set_entry("Strain rate effect", "false"),
-                     set_entry("Aggregate interlock", "false")]),
+    ("as shipped", {}),
+    ("no strain-rate effect", {"Material concrete": {"Strain rate effect": "false"}}),
+    ("no aggregate interlock", {"Material concrete": {"Aggregate interlock": "false"}}),
+    ("no viscous damping", {"Material concrete": {"Viscous damping": "0"}}),
+    ("no gravity", {"Model": {"Gravity": "false"}}),
+    # the contact's friction only (saatci_common.prm); the concrete joints' Coulomb friction
+    # (Material concrete, ss2a.prm) stays
+    ("no friction", {"Contact": {"Friction coefficient": "0"}}),
+    ("no bars", drop_bars),
+    ("no fracture", {"Material concrete": {"Fracture": "false", "Strain rate effect": "false",
+                                           "Aggregate interlock": "false"}}),
 ]
 
 
-def run_variant(index, name, edits, end_time, threads, work):
-    folder = os.path.join(work, f"{index}")
+def write_scene(folder, edit, end_time):
+    """Writes the variant's copies of ss2a.prm and saatci_common.prm, with the end time, into
+    folder (made anew) and links parameters/meshes there; runs nothing."""
+    changes = {"Time": {"End time": f"{end_time}"}}
+    if not callable(edit):
+        for sec, values in edit.items():
+            changes.setdefault(sec, {}).update(values)
+    texts = {prm: open(os.path.join(root, "parameters", prm)).read() for prm in SCENE_FILES}
+    present = {(sec, key) for text in texts.values() for sec, keys in entries(text).items()
+               for key in keys}
+    missing = [f"{sec}/{key}" for sec, keys in changes.items() for key in keys
+               if (sec, key) not in present]
+    if missing:
+        raise SystemExit(f"effects_off.py: no {', '.join(missing)} in {' or '.join(SCENE_FILES)}")
     if os.path.exists(folder):
         shutil.rmtree(folder)  # our own work folder only
     os.makedirs(folder)
-    for prm in ("ss2a.prm", "saatci_common.prm"):
-        text = open(os.path.join(root, "parameters", prm)).read()
-        text = re.sub(r"^(\s*set End time\s*=).*$", rf"\g<1> {end_time}", text, flags=re.M)
-        for edit in edits:
-            # friction is the contact's only; the concrete's joint friction stays
-            if prm == "ss2a.prm" and name == "no friction":
-                continue
+    for prm, text in texts.items():
+        # each file gets the entries it has; nothing is added to either
+        text = override(text, changes, add_missing=False, keep_spacing=True)
+        if callable(edit):
             text = edit(text)
         open(os.path.join(folder, prm), "w").write(text)
     os.symlink(os.path.join(root, "parameters", "meshes"), os.path.join(folder, "meshes"))
+
+
+def run_variant(index, name, edit, end_time, threads, work):
+    folder = os.path.join(work, f"{index}")
+    write_scene(folder, edit, end_time)
     run = subprocess.run([program, "--threads", str(threads), "ss2a.prm"], cwd=folder,
                          capture_output=True, text=True)
     open(os.path.join(folder, "run.log"), "w").write(run.stdout + run.stderr)
@@ -77,8 +102,8 @@ def main():
     os.makedirs(args.work, exist_ok=True)
     full = None
     print(f"{'variant':24s} {'steps':>7s} {'wall s':>8s} {'us/step':>8s} {'M tri-steps/s':>14s}")
-    for index, (name, edits) in enumerate(VARIANTS):
-        s = run_variant(index, name, edits, args.end_time, args.threads, args.work)
+    for index, (name, edit) in enumerate(VARIANTS):
+        s = run_variant(index, name, edit, args.end_time, args.threads, args.work)
         if s is None:
             continue
         full = full or s

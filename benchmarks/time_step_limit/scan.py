@@ -6,31 +6,23 @@ factor, how the run ended, its largest energy residual and a figure of the resul
   scan.py SCENE.prm END_TIME FACTOR [FACTOR ...] [--threads N] [--work DIR]
 
 The scene's folder (its .prm files; meshes/ linked) is copied into the work folder,
-and the copy of the file holding 'subsection Time' gets the end time and the factor.
+and the copy of the file holding 'subsection Time' gets the end time and the factor
+(a fixed 'Time step' removed; ../scene_edit.py); an 'Output/Directory' entry becomes output.
 Nothing outside the work folder is written. See doc/performance.md, "Time step".
 """
 import argparse
 import json
 import os
-import re
 import shutil
 import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from scene_edit import entries, override  # noqa: E402  (benchmarks/scene_edit.py)
+
 here = os.path.dirname(os.path.abspath(__file__))
 program = os.path.join(here, "..", "..", "build", "rc_fdem")
-
-
-def set_time_entries(text, end_time, factor):
-    """The Time subsection with End time and Safety factor set (entries added if absent)."""
-    match = re.search(r"^subsection Time[ \t]*\n(.*?)^end[ \t]*$", text, re.M | re.S)
-    if not match:
-        return None
-    body = match.group(1)
-    body = re.sub(r"^\s*set (End time|Safety factor|Time step)\s*=.*$\n?", "", body, flags=re.M)
-    body += f"  set End time      = {end_time}\n  set Safety factor = {factor}\n"
-    return text[: match.start(1)] + body + text[match.end(1):]
 
 
 def prepare(scene, end_time, factor, work):
@@ -44,10 +36,16 @@ def prepare(scene, end_time, factor, work):
         path = os.path.join(source, name)
         if name.endswith(".prm"):
             text = open(path).read()
-            edited = set_time_entries(text, end_time, factor)
-            if edited is not None:
-                text, found = edited, True
-            text = re.sub(r"^(\s*set Directory\s*=).*$", r"\1 output", text, flags=re.M)
+            if "Time" in entries(text):
+                # the factor decides the step: a fixed 'Time step' goes; End time and Safety
+                # factor are set where they are, or added at the end of the subsection
+                time_entries = {"End time": f"{end_time}", "Safety factor": f"{factor}",
+                                "Time step": None}
+                text = override(text, {"Time": time_entries}, keep_spacing=True)
+                found = True
+            # the output into the copy's folder (a scene without the entry keeps its default)
+            text = override(text, {"Output": {"Directory": "output"}}, add_missing=False,
+                            keep_spacing=True)
             open(os.path.join(folder, name), "w").write(text)
         elif os.path.isdir(path) or name.endswith(".msh"):
             os.symlink(path, os.path.join(folder, name))
