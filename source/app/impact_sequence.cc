@@ -235,26 +235,45 @@ namespace rc_fdem::app
   {
     if (phase == Phase::impact) // still on the plate: lifted now
       lift_weight(solver);
+    open = open_stage_ending_now(solver, reason, wall_time);
     settling.set_coefficient(0.0);
-    open.end_time   = solver.time();
-    open.end_step   = solver.n_steps();
-    open.end_reason = reason;
-    open.residual_midspan_displacement = -midspan_displacement();
-    open.broken_joints = 0;
+    finished.push_back(open);
+    just_ended = true;
+  }
+
+  StageResult
+  ImpactSequence::open_stage_ending_now(const ExplicitSolver &solver, const std::string &reason,
+                                        const double wall_time) const
+  {
+    StageResult r = open;
+    r.end_time    = solver.time();
+    r.end_step    = solver.n_steps();
+    r.end_reason  = reason;
+    r.residual_midspan_displacement = -midspan_displacement();
+    r.broken_joints = 0;
     for (const auto &g : model.fracture_groups)
-      open.broken_joints += g.broken.size();
-    open.yielded_bars = 0;
+      r.broken_joints += g.broken.size();
+    r.yielded_bars = 0;
     if (model.rebar)
       {
         // yielded where the steel yields: in the elements, and at the cracks it crosses
         for (unsigned int e = 0; e < model.rebar->elements.n; ++e)
-          open.yielded_bars += model.rebar->element_state(e) >= 1.0;
-        open.yielded_bars += model.rebar->n_yielded_joints();
+          r.yielded_bars += model.rebar->element_state(e) >= 1.0;
+        r.yielded_bars += model.rebar->n_yielded_joints();
       }
-    open.settling_energy = settling.removed_energy() - settling_at_start;
-    open.wall_time       = wall_time - wall_at_start;
-    finished.push_back(open);
-    just_ended = true;
+    r.settling_energy = settling.removed_energy() - settling_at_start;
+    r.wall_time       = wall_time - wall_at_start;
+    return r;
+  }
+
+  std::vector<StageResult>
+  ImpactSequence::results_at_stop(const ExplicitSolver &solver, const std::string &reason,
+                                  const double wall_time) const
+  {
+    std::vector<StageResult> all = finished;
+    if (!done)
+      all.push_back(open_stage_ending_now(solver, reason, wall_time));
+    return all;
   }
 
   bool

@@ -682,6 +682,8 @@ namespace rc_fdem::app
             summary.wall_time  = std::chrono::duration<double>(stopped - start).count();
             record_costs(stopped);
             record_fracture();
+            if (sequence) // the stages so far, the open one as "interrupted" (its state stays open)
+              summary.stages = sequence->results_at_stop(solver, "interrupted", summary.wall_time);
             write_summary(folder.path() + "/summary.json", scene, summary, with_fracture);
             // like a failed run, into '<dir>.failed': '<dir>' keeps the last finished result
             summary.output_folder   = folder.abandon();

@@ -203,6 +203,11 @@ if(MODE STREQUAL "stop")
           message(FATAL_ERROR "the run stopped at step ${stopped}, not inside ${stop} (steps ${step_first} to ${step_last})")
         endif()
         message(STATUS "stopped at step ${stopped}, inside ${stop}")
+        # the summary lists the stages so far, the one it stopped in last
+        string(REGEX MATCH "^(impact|settling):([0-9]+)" k_match "${stop}")
+        set(k ${CMAKE_MATCH_2})
+        rc_expect_match("summary.json of the stopped run" "${summary}"
+                        "\"stage\": ${k},[^}]*\"end_reason\": \"interrupted\"[^}]*}\n  []]")
       endif()
       rc_restart_and_compare("${run_dir}" out.failed/checkpoint.h5 ${n})
     endforeach()

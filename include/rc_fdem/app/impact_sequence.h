@@ -107,6 +107,14 @@ namespace rc_fdem::app
     {
       return finished;
     }
+
+    /**
+     * The finished stages and the open one as if it ended now with `reason` (a run
+     * stopped by a signal: its summary names the stage it stopped in), without ending
+     * it: the state, and so the checkpoint's continuation, stays as it is.
+     */
+    std::vector<StageResult>
+    results_at_stop(const ExplicitSolver &solver, const std::string &reason, double wall_time) const;
     unsigned int
     current_stage() const
     {
@@ -147,6 +155,9 @@ namespace rc_fdem::app
     lift_weight(const ExplicitSolver &solver);
     void
     end_stage(const ExplicitSolver &solver, const std::string &reason, double wall_time);
+    /** The open stage with the figures of its end filled in as of now. */
+    StageResult
+    open_stage_ending_now(const ExplicitSolver &solver, const std::string &reason, double wall_time) const;
     double
     weight_energy_terms(const ExplicitSolver &solver) const; // stored + kinetic - gravity work
     double
