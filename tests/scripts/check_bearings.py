@@ -18,12 +18,11 @@ with the velocity of the first simply supported mode. Asserts
 Standard library only.
 """
 import csv
-import json
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from check_mesh_convergence import start  # noqa: E402
+from side_by_side import run_all  # noqa: E402
 
 
 def period(out):
@@ -41,16 +40,10 @@ def period(out):
 
 def main():
     program, work, scenes = sys.argv[1:4]
-    os.makedirs(work, exist_ok=True)
     names = ("pinned_blocks", "fixed_blocks", "ideal_pins")
-    runs = {n: start(program, work, n, os.path.join(scenes, n + ".prm")) for n in names}
+    results = run_all(program, work, {n: os.path.join(scenes, n + ".prm") for n in names}, timeout=600)
     periods, failed = {}, []
-    for name, process in runs.items():
-        if process.wait(timeout=600) != 0:
-            sys.exit(f"the {name} run stopped (exit {process.returncode}):\n"
-                     + open(os.path.join(work, name + ".log")).read()[-3000:])
-        out = os.path.join(work, name, "out")
-        residual = json.load(open(os.path.join(out, "summary.json")))["max_energy_residual"]
+    for name, (out, residual) in results.items():
         periods[name] = period(out)
         print(f"{name}: period {1e3 * periods[name]:.3f} ms, largest relative residual {residual:.2e}")
         if residual > 2e-3:

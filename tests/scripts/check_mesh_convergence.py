@@ -9,21 +9,11 @@ magnitude) differs by at most TOLERANCE, relative to the fine mesh's, and that e
 finishes with its largest relative energy residual within BOUND. Standard library only.
 """
 import csv
-import json
 import os
-import shutil
-import subprocess
 import sys
 
-
-def start(program, work, label, scene):
-    folder = os.path.join(work, label)
-    shutil.rmtree(folder, ignore_errors=True)
-    shutil.copytree(os.path.dirname(os.path.abspath(scene)), folder)
-    copy = os.path.join(folder, os.path.basename(scene))
-    log = open(os.path.join(work, label + ".log"), "w")
-    return subprocess.Popen([program, "--threads", "1", copy], cwd=folder, stdout=log,
-                            stderr=subprocess.STDOUT, env=dict(os.environ, OMP_WAIT_POLICY="PASSIVE"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from side_by_side import run_all  # noqa: E402
 
 
 def peak(out, probe):
@@ -38,17 +28,9 @@ def peak(out, probe):
 def main():
     program, work, probe, tolerance, bound, coarse, fine = sys.argv[1:8]
     tolerance, bound = float(tolerance), float(bound)
-    os.makedirs(work, exist_ok=True)
     # the two runs side by side, one thread each (the test takes two processors)
-    runs = {label: start(program, work, label, scene) for label, scene in (("coarse", coarse), ("fine", fine))}
-    figures = {}
-    for label, process in runs.items():
-        if process.wait(timeout=1500) != 0:
-            sys.exit(f"the {label} run stopped (exit {process.returncode}):\n"
-                     + open(os.path.join(work, label + ".log")).read()[-3000:])
-        out = os.path.join(work, label, "out")
-        residual = json.load(open(os.path.join(out, "summary.json")))["max_energy_residual"]
-        figures[label] = peak(out, probe) + (residual,)
+    results = run_all(program, work, {"coarse": coarse, "fine": fine}, timeout=1500)
+    figures = {label: peak(out, probe) + (residual,) for label, (out, residual) in results.items()}
     (c, c_at, c_res), (f, f_at, f_res) = figures["coarse"], figures["fine"]
     change = abs(c - f) / f if f > 0 else float("inf")
     print(f"peak {probe}: coarse {1e3 * c:.3f} mm at {1e3 * c_at:.2f} ms, fine {1e3 * f:.3f} mm at "
