@@ -60,7 +60,7 @@ rc_app_test(cli.help cli check_cli.cmake -DMODE=help)
 rc_app_test(cli.version cli check_cli.cmake -DMODE=version)
 rc_app_test(cli.print_parameters cli check_cli.cmake -DMODE=print_parameters)
 rc_app_test(cli.validate cli check_cli.cmake -DMODE=validate -DSCENE=${RC_APP_BAD}/valid.prm
-            [[-DEXPECT_REGEX=is valid: 16 triangles, 18 joints, dt = 1\.03[0-9]*e-06 s, dt / dt_critical = 0\.5]])
+            [[-DEXPECT_REGEX=is valid: 16 triangles, 18 joints, dt = 1\.11[0-9]*e-06 s, dt / dt_critical = 0\.5]])
 # the shipped Toronto scenes stay valid scenes (bodies on the Gmsh meshes of parameters/meshes, bars, contact)
 rc_app_test(cli.validate_ss2a cli check_cli.cmake -DMODE=validate
             -DSCENE=${CMAKE_CURRENT_LIST_DIR}/../parameters/ss2a.prm
@@ -183,7 +183,7 @@ rc_app_refused(io.element_size_larger_than_body io 1 element_size_larger_than_bo
 rc_app_refused(io.element_size_tiny io 1 element_size_tiny.prm ""
                [[entry 'Body block/Element size': 1e-05 m would make 4e\+08 triangles in this body \(2 x 20000 x 10000\), more than 'Model/Maximum triangles' = 2e\+06]])
 rc_app_refused(io.too_many_steps io 1 too_many_steps.prm ""
-               [[entry 'Time/End time': t = 2e\+05 s at dt = 1\.033e-06 s takes [0-9.e+]+ steps, more than 1e\+09]])
+               [[entry 'Time/End time': t = 2e\+05 s at dt = 1\.112e-06 s takes [0-9.e+]+ steps, more than 1e\+09]])
 rc_app_refused(io.gmsh_format41 io 1 gmsh_format41.prm ""
                [[entry 'Body block/Mesh file': cannot read mesh '[^']*/meshes/format41\.msh': line 2: the file is in Gmsh format 4\.1; rc_fdem reads format 2\.2]])
 rc_app_refused(io.gmsh_nan_node io 1 gmsh_nan_node.prm ""

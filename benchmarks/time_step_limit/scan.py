@@ -3,7 +3,7 @@
 values (dt = factor x dt_critical; above 1 is past the proven bound) and prints, per
 factor, how the run ended, its largest energy residual and a figure of the result.
 
-  scan.py SCENE.prm END_TIME FACTOR [FACTOR ...] [--threads N] [--work DIR]
+  scan.py SCENE.prm END_TIME FACTOR [FACTOR ...] [--threads N] [--work DIR] [--program BIN]
 
 The scene's folder (its .prm files; meshes/ linked) is copied into the work folder,
 and the copy of the file holding 'subsection Time' gets the end time and the factor
@@ -61,6 +61,7 @@ def main():
     parser.add_argument("factors", type=float, nargs="+")
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--work", default=None)
+    parser.add_argument("--program", default=program, help="the rc_fdem binary (default: build/rc_fdem)")
     args = parser.parse_args()
     work = args.work or os.path.join(here, "work-" + os.path.splitext(os.path.basename(args.scene))[0])
     os.makedirs(work, exist_ok=True)
@@ -69,7 +70,7 @@ def main():
     for factor in args.factors:
         folder = prepare(args.scene, args.end_time, factor, work)
         began = time.time()
-        run = subprocess.run([program, "--threads", str(args.threads), os.path.basename(args.scene)],
+        run = subprocess.run([os.path.abspath(args.program), "--threads", str(args.threads), os.path.basename(args.scene)],
                              cwd=folder, capture_output=True, text=True)
         wall = time.time() - began
         open(os.path.join(folder, "run.log"), "w").write(run.stdout + run.stderr)

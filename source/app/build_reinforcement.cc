@@ -35,7 +35,7 @@ namespace rc_fdem::app
   } // namespace
 
   std::unique_ptr<rebar::RebarPass>
-  build_reinforcement(const Scene &scene, const Model &model, std::vector<double> &extra_stiffness)
+  build_reinforcement(const Scene &scene, const Model &model, std::vector<RankOneStiffness> &stiffness_terms)
   {
     const auto &input = scene.reinforcement;
     if (input.empty())
@@ -240,9 +240,7 @@ namespace rc_fdem::app
           }
       }
     pass->initialise_state();
-    if (extra_stiffness.empty())
-      extra_stiffness.assign(mesh.n_nodes(), 0.0);
-    pass->add_stiffness_bound(extra_stiffness);
+    pass->add_stiffness_terms(stiffness_terms, mesh.reference_x, mesh.reference_y);
     return pass;
   }
 } // namespace rc_fdem::app

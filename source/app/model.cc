@@ -369,16 +369,18 @@ namespace rc_fdem::app
     model.gravity   = scene.gravity;
     model.gravity_x = scene.gravity ? scene.gravity_x : 0.0;
     model.gravity_y = scene.gravity ? scene.gravity_y : 0.0;
-    // force passes (bars, then contact): each adds its bound on the nodal stiffness
-    std::vector<double> extra_stiffness; // N/m per node; empty: none
-    if (auto bars = build_reinforcement(scene, model, extra_stiffness))
+    // force passes (bars, then contact): each adds its stiffness for dt_critical
+    std::vector<RankOneStiffness> bar_stiffness;
+    if (auto bars = build_reinforcement(scene, model, bar_stiffness))
       model.rebar = bars.get(), model.force_passes.push_back(std::move(bars));
-    auto contact = plan_contact(scene, model, extra_stiffness, n_threads);
+    std::vector<double> contact_stiffness; // N/m per node; empty: none
+    auto contact = plan_contact(scene, model, contact_stiffness, n_threads);
     model.critical = critical_time_step(model.triangles, model.joints,
                                         model.bond_law.normal_stiffness,
                                         model.bond_law.tangential_stiffness, model.state,
                                         model.mesh.reference_x, model.mesh.reference_y,
-                                        extra_stiffness.empty() ? nullptr : &extra_stiffness);
+                                        contact_stiffness.empty() ? nullptr : &contact_stiffness,
+                                        bar_stiffness.empty() ? nullptr : &bar_stiffness, n_threads);
     // after dt_critical, which takes every joint's initial (penalty) stiffness
     build_fracture_groups(scene, model);
     if (contact)

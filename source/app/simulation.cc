@@ -225,13 +225,14 @@ namespace rc_fdem::app
                     "  \"dt_s\": %.9e,\n"
                     "  \"dt_critical_s\": %.9e,\n"
                     "  \"dt_over_dt_critical\": %.6f,\n"
+                    "  \"dt_critical_row_sum_s\": %.9e,\n"
                     "  \"threads\": %u,\n"
                     "  \"wall_time_s\": %.4f,\n"
                     "  \"triangle_steps_per_second\": %.4e,\n"
                     "  \"max_energy_residual\": %.6e,\n"
                     "  \"final_energy_residual\": %.6e%s",
                     json_escaped(scene.name).c_str(), s.n_triangles, s.n_joints, s.n_steps, s.end_time, s.dt,
-                    s.dt_critical, s.dt / s.dt_critical, s.n_threads, s.wall_time, rate,
+                    s.dt_critical, s.dt / s.dt_critical, s.dt_row_sum, s.n_threads, s.wall_time, rate,
                     s.max_relative_residual, s.final_relative_residual,
                     with_fracture ? fracture_keys(s).c_str() : "");
       out << buffer << (s.stages.empty() ? "" : stage_keys(s.stages)) << effect_keys(s) << "\n}\n";
@@ -334,6 +335,7 @@ namespace rc_fdem::app
     summary.n_joints    = m.mesh.joints.size(); // elastic and concrete
     summary.dt          = dt;
     summary.dt_critical = m.critical.dt_critical;
+    summary.dt_row_sum  = m.critical.dt_row_sum;
     energy::EnergyLedger ledger;
     auto joint_counts = [&]() {
       output::JointCounts c;
@@ -418,16 +420,18 @@ namespace rc_fdem::app
                << effects_report(scene, m) << "  dt = " << seconds(dt)
                << ", dt_critical = " << seconds(m.critical.dt_critical)
                << ", dt / dt_critical = " << dt / m.critical.dt_critical << " (limited by "
-               << (m.critical.limited_by_force_passes ? "contact or bars" :
-                   m.critical.limited_by_joint        ? "the joint penalty" :
-                                                        "the triangles")
+               << (m.critical.limit == CriticalTimeStep::Limit::force_passes ? "the contact penalty" :
+                   m.critical.limit == CriticalTimeStep::Limit::bar          ? "the bars" :
+                   m.critical.limit == CriticalTimeStep::Limit::joint        ? "a joint's penalty" :
+                                                                               "a triangle")
                << " at a node of body '" << limiting_body << "' at (" << m.mesh.reference_x[limiting]
                << ", " << m.mesh.reference_y[limiting] << ") m"
                << (m.critical.damping_factor < 0.995 ?
-                     "; viscous damping shortens the bound there to " +
+                     "; viscous damping shortens its bound to " +
                        std::to_string(int(std::round(100.0 * m.critical.damping_factor))) +
                        " % of its undamped value" :
                      std::string())
+               << "; the per-node row-sum bound is " << seconds(m.critical.dt_row_sum)
                << ")\n"
                << (dt > m.critical.dt_critical ?
                      "  warning: dt exceeds dt_critical ('Time/Safety factor' above 1): stability is "

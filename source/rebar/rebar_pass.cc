@@ -227,19 +227,26 @@ namespace rc_fdem::rebar
   }
 
   void
-  RebarPass::add_stiffness_bound(std::vector<double> &extra) const
+  RebarPass::add_stiffness_terms(std::vector<RankOneStiffness> &terms, const std::vector<double> &X,
+                                 const std::vector<double> &Y) const
   {
-    // 1.25 bounds |u_x| (|u_x| + |u_y|) over all directions ((1 + sqrt 2) / 2 = 1.207).
-    constexpr double direction_factor = 1.25;
     const auto &E = elements;
+    std::vector<double> ux(E.n), uy(E.n); // reference direction of each element
     for (unsigned int e = 0; e < E.n; ++e)
       {
-        const double k = steel_laws[E.steel_law[e]].elastic_modulus() * E.area[e] / E.length[e];
-        double sum = 0.0;
+        double lx = 0.0, ly = 0.0;
         for (unsigned int a = 0; a < 3; ++a)
-          sum += std::abs(E.weight_change[a][e]);
+          lx += E.weight_change[a][e] * X[E.node[a][e]], ly += E.weight_change[a][e] * Y[E.node[a][e]];
+        const double l = std::sqrt(lx * lx + ly * ly);
+        ux[e] = lx / l, uy[e] = ly / l;
+        // axial E_s A / L on the elongation u . sum_a w_a x_a
+        RankOneStiffness t;
+        t.n_nodes = 3;
+        t.k       = steel_laws[E.steel_law[e]].elastic_modulus() * E.area[e] / E.length[e];
         for (unsigned int a = 0; a < 3; ++a)
-          extra[E.node[a][e]] += direction_factor * k * std::abs(E.weight_change[a][e]) * sum;
+          t.node[a] = E.node[a][e], t.gx[a] = E.weight_change[a][e] * ux[e],
+          t.gy[a] = E.weight_change[a][e] * uy[e];
+        terms.push_back(t);
       }
     const auto &J = bar_joints;
     for (unsigned int j = 0; j < J.n; ++j)
@@ -249,13 +256,27 @@ namespace rc_fdem::rebar
         // d N / d w of the open joint at zero slip: A E_s (1/2) K_fc / (2 D alpha)
         const double slip_tangent =
           J.area[j] * E_s * bond.strength_factor_kfc() / (4.0 * bond.bar_diameter() * J.adjacent_factor[j]);
-        const double k = std::max({J.axial_penalty[j], J.transverse_penalty[j], slip_tangent,
-                                   J.count[j] * bond.dowel_shear_stiffness()});
-        // the six weights sum to 2
-        for (unsigned int a = 0; a < 3; ++a)
+        // along the bar: the bonded penalty or the open joint's slip tangent; across it: the
+        // bonded penalty or the dowels
+        double vx = ux[J.element_a[j]] + ux[J.element_b[j]], vy = uy[J.element_a[j]] + uy[J.element_b[j]];
+        const double norm = std::sqrt(vx * vx + vy * vy);
+        vx = norm > 0.0 ? vx / norm : ux[J.element_a[j]], vy = norm > 0.0 ? vy / norm : uy[J.element_a[j]];
+        const double directions[2][3] = {
+          {vx, vy, std::max(J.axial_penalty[j], slip_tangent)},
+          {-vy, vx, std::max(J.transverse_penalty[j], J.count[j] * bond.dowel_shear_stiffness())}};
+        for (const auto &[dx, dy, k] : directions)
           {
-            extra[J.node_a[a][j]] += direction_factor * 2.0 * k * J.weight_a[a][j];
-            extra[J.node_b[a][j]] += direction_factor * 2.0 * k * J.weight_b[a][j];
+            // the gap x_B - x_A along (dx, dy)
+            RankOneStiffness t;
+            t.n_nodes = 6;
+            t.k       = k;
+            for (unsigned int a = 0; a < 3; ++a)
+              {
+                t.node[a]     = J.node_a[a][j], t.gx[a] = -J.weight_a[a][j] * dx, t.gy[a] = -J.weight_a[a][j] * dy;
+                t.node[3 + a] = J.node_b[a][j], t.gx[3 + a] = J.weight_b[a][j] * dx,
+                t.gy[3 + a] = J.weight_b[a][j] * dy;
+              }
+            terms.push_back(t);
           }
       }
   }

@@ -324,10 +324,11 @@ TEST(ElasticVerification, ViscousWorkIsCountedToSecondOrderInTheTimeStep)
       worst = std::max(worst, std::abs(solver.step_with_energy().residual()));
     return worst / (0.5 * 2400 * 0.04 * 0.02 * 0.05 * 4.0 / 3.0); // of the initial kinetic energy
   };
-  const double coarse = worst_residual(0.4), fine = worst_residual(0.2);
-  std::printf("damped block: largest residual %.3e at 0.4 dt_critical, %.3e at 0.2 (ratio %.2f)\n", coarse,
+  const double coarse = worst_residual(0.3), fine = worst_residual(0.15);
+  std::printf("damped block: largest residual %.3e at 0.3 dt_critical, %.3e at 0.15 (ratio %.2f)\n", coarse,
               fine, coarse / fine);
-  // measured 3.19 and 2.5e-3 (before: 1.91 and 4.0e-2)
+  // measured 3.25 and 2.2e-3 at 0.3 / 0.15 of the element-by-element bound (at 0.4 / 0.2 of the
+  // row-sum bound, 3.19 and 2.5e-3; before the viscous half kick, 1.91 and 4.0e-2)
   EXPECT_GT(coarse / fine, 3.0);
   EXPECT_LT(coarse, 5e-3);
 }

@@ -135,15 +135,14 @@ end
   std::printf("slivers: %u triangles, %u with aspect ratio > 20; dt_critical %.4e s at triangle %u "
               "(aspect %.1f, joint-limited %d)\n",
               n, n_slivers, m.critical.dt_critical, limiting, aspect_ratio(m, limiting),
-              int(m.critical.limited_by_joint));
+              int(m.critical.limited_by_joint()));
   // the two 20 x 0.5 mm triangles and 12 of the 16 fan triangles (those near the fans' apexes
   // are 2.5 x 0.5 mm, aspect ratio 5)
   EXPECT_EQ(n_slivers, 14u);
   EXPECT_GT(aspect_ratio(m, limiting), 20.0);
-  // The bound is a Gershgorin row sum at a node: its triangle's stiffness plus that of the joints
-  // on its two edges (p_n L t / h_j, h_j = (A_a + A_b) / L, p_n = p_t = 10 E). The joints alone give
-  // dt_j = 2 sqrt(m / K_j) >= dt_critical; at a sliver the triangle adds less than its joints
-  // (E t L / h against 10 E t L / h_j per edge, h_j ~ h), so dt_critical > dt_j / sqrt(2).
+  // The joints on a sliver's edges are stiff (p_n L t / h_j with a small h_j): the joints
+  // alone give dt_j = 2 sqrt(m / K_j) at a node, and the slivers, not the 2.5 mm triangles,
+  // must set the step. The element-by-element bound is at least the per-node row-sum bound.
   auto joint_estimate = [&](const unsigned node) {
     double K = 0.0;
     for (const auto &g : m.fracture_groups)
@@ -153,15 +152,14 @@ end
             K += g.joints.area[j] * g.law.normal_penalty / g.joints.element_size[j];
     return 2.0 * std::sqrt(m.state.mass[node] / K);
   };
-  const double dt_j = joint_estimate(m.critical.limiting_node);
-  double       dt_regular = 1e30; // the same estimate over the triangles that are not slivers
+  double dt_regular = 1e30; // the joint estimate over the triangles that are not slivers
   for (unsigned node = 0; node < 3 * n; ++node)
     if (aspect_ratio(m, node % n) < 20.0)
       dt_regular = std::min(dt_regular, joint_estimate(node));
-  std::printf("slivers: joint estimate at the limiting node %.4e s (dt_critical / it = %.3f); over the "
-              "other triangles %.4e s\n", dt_j, m.critical.dt_critical / dt_j, dt_regular);
-  EXPECT_LE(m.critical.dt_critical, dt_j * (1.0 + 1e-12));
-  EXPECT_GT(m.critical.dt_critical, dt_j / std::sqrt(2.0));
+  std::printf("slivers: row-sum bound %.4e s (dt_critical / it = %.3f); joint estimate over the other "
+              "triangles %.4e s\n", m.critical.dt_row_sum, m.critical.dt_critical / m.critical.dt_row_sum,
+              dt_regular);
+  EXPECT_GE(m.critical.dt_critical, m.critical.dt_row_sum);
   EXPECT_LT(m.critical.dt_critical, 0.5 * dt_regular); // the slivers, not the 2.5 mm triangles, set it
   const double end_time = std::getenv("RC_FDEM_END") ? std::atof(std::getenv("RC_FDEM_END")) : 2e-4;
   const auto r = test_support::run_checked(m, end_time, 0.5, 100);

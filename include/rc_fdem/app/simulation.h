@@ -34,6 +34,7 @@ namespace rc_fdem::app
     unsigned int  n_triangles = 0, n_joints = 0, n_threads = 1;
     unsigned long n_steps = 0;
     double        dt = 0.0, dt_critical = 0.0, end_time = 0.0;
+    double        dt_row_sum = 0.0; // the per-node bound dt_critical improves on
     double        wall_time = 0.0, max_relative_residual = 0.0, final_relative_residual = 0.0;
     // scenes with fracture only (written to summary.json only then)
     unsigned int  n_damaged_joints = 0, n_broken_joints = 0;

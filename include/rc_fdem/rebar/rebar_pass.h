@@ -5,6 +5,7 @@
 
 #include <rc_fdem/rebar/bond_slip_law.h>
 #include <rc_fdem/rebar/steel_law.h>
+#include <rc_fdem/time/critical_time_step.h>
 #include <rc_fdem/time/force_pass.h>
 
 #include <array>
@@ -128,12 +129,14 @@ namespace rc_fdem::rebar
     load(const checkpoint::CheckpointReader &file, const std::string &prefix) override;
 
     /**
-     * Bound per node (N/m) on the stiffness row sums the bars add, for dt_critical:
-     * axial E_s A / L of the elements, and the largest of penalty, slip tangent and
-     * dowel stiffness of the joints, spread by the weights. Adds to `extra`.
+     * The bars' stiffness for dt_critical, as rank-one terms: the axial E_s A / L of
+     * each element, and per bar joint along the bar the larger of the bonded penalty
+     * and the open joint's slip tangent, across it the larger of the penalty and the
+     * dowels. `X`, `Y`: the reference positions. Appends to `terms`.
      */
     void
-    add_stiffness_bound(std::vector<double> &extra) const;
+    add_stiffness_terms(std::vector<RankOneStiffness> &terms, const std::vector<double> &X,
+                        const std::vector<double> &Y) const;
 
     /** Bar joints (crack crossings) whose steel has yielded, as of the last energy pass. */
     unsigned int
