@@ -106,8 +106,8 @@ def shipped_scenes():
                     "(benchmarks/saatci_impact/make_scene.py --shipped).\n"
                     f"set Name = {specimen_name.lower()}\ninclude saatci_common.prm\n\n" +
                     "\n\n".join(own) + "\n")
-    impacts = "\n\n".join(IMPACT_SECTION.format(k=k, mass=mass) for k, mass in
-                          ((1, 211), (2, 600), (3, 600)))
+    impacts = "\n\n".join(IMPACT_SECTION.format(k=k, mass=mass, duration=duration)
+                          for k, mass, duration in ((1, 211, 0.06), (2, 600, 0.1), (3, 600, 0.1)))
     with open(os.path.join(PARAMETERS, "saatci_common.prm"), "w") as f:
         f.write(COMMON_HEADER + common.replace(TIME_SECTION_FIRST_IMPACT, TIME_SECTION_SEQUENCE) +
                 "\n\n" + SEQUENCE_SECTION + "\n\n" + impacts + "\n")
@@ -117,9 +117,12 @@ COMMON_HEADER = """# What the Toronto a-series scenes (parameters/ss1a.prm, ss2a
 # bodies on their Gmsh meshes, the steels and longitudinal bars, contact, output, and the
 # impact sequence of the test (Saatci & Vecchio 2009): 211 kg, then 600 kg twice, each at
 # 8.0 m/s on the beam the earlier impacts left. Each stage ends once the beam is at rest
-# (kinetic energy below 1 J and midspan speed below 1 mm/s for 2 ms, after the rebounded
+# (kinetic energy below 1 J and midspan speed below 5 mm/s for 2 ms, after the rebounded
 # weight was lifted away; settling damping 200 1/s: a damping ratio of about 0.2 in the
-# first mode, near 80 Hz uncracked) or after 60 ms. The 600 kg weight keeps the 300 x 200 mm block and its mesh
+# first mode, near 80 Hz uncracked) or after 60 ms (211 kg) or 100 ms (600 kg: the weight
+# stays about 40 ms on the plate). A damaged beam creeps at 1-4 mm/s once settled, a few
+# tenths of a millimetre over the stage, so the speed limit is 5 mm/s rather than 1 mm/s,
+# which such a beam never reaches. The 600 kg weight keeps the 300 x 200 mm block and its mesh
 # (denser; a taller block would need another mesh). Included by the specimen files; written
 # by benchmarks/saatci_impact/make_scene.py --shipped. doc/impact_sequences.md.
 """
@@ -128,7 +131,7 @@ TIME_SECTION_FIRST_IMPACT = """subsection Time
   set Safety factor = 0.5
 end"""
 TIME_SECTION_SEQUENCE = """subsection Time
-  set End time      = 0.25
+  set End time      = 0.3
   set Safety factor = 0.5
 end"""
 SEQUENCE_SECTION = """subsection Impact sequence
@@ -139,9 +142,9 @@ IMPACT_SECTION = """subsection Impact {k}
   set Drop-weight mass      = {mass}
   set Speed                 = 8
   set Starting gap          = 0.001
-  set Maximum duration      = 0.06
+  set Maximum duration      = {duration}
   set Rest kinetic energy   = 1
-  set Rest midspan velocity = 0.001
+  set Rest midspan velocity = 0.005
   set Rest time             = 0.002
   set Settling damping      = 200
 end"""
