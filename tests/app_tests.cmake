@@ -351,6 +351,31 @@ rc_app_test(sequence.three_impacts sequence run_regression.cmake
 set_tests_properties(app.sequence.three_impacts PROPERTIES
                      PROCESSORS 2 SKIP_REGULAR_EXPRESSION "SKIPPED: numdiff")
 
+# ------------------------------------------------------------------ validation
+# SS2a's first impact on 50 mm rectangles to 3 ms (benchmarks/hard_cases/make_coarse_scenes.sh)
+# against its references: history.csv (deflection, impact force, reactions, energies),
+# breaks.csv (every broken joint: time, place, mode) and the summary. The run is the same bit
+# for bit on any number of threads (app.determinism.*), so the tolerance only allows for the
+# printed digits: -r 1e-6. Any change of the physics moves these outputs by far more (a change
+# of dt alone moves the deflection by 1e-3 and the broken joints' times); the references then
+# change only by tests/scripts/regenerate_references.sh build/rc_fdem validation_ss2a_coarse,
+# in a reviewed commit that says why.
+rc_app_test(validation.ss2a_coarse_first_impact validation run_regression.cmake
+            -DNUMDIFF=${NUMDIFF_EXECUTABLE} -DSCENE_DIR=${RC_APP_SCENES}/validation_ss2a_coarse
+            -DTHREADS=2 -DRELATIVE_TOLERANCE=1e-6 -DABSOLUTE_TOLERANCE=1e-12)
+set_tests_properties(app.validation.ss2a_coarse_first_impact PROPERTIES
+                     PROCESSORS 2 SKIP_REGULAR_EXPRESSION "SKIPPED: numdiff")
+# The reduced time-step study: the same scene at 1.0 / 0.5 / 0.25 of dt_critical
+# (tests/scripts/check_time_step_study.py says what it asserts and what was measured).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME app.validation.time_step_study
+           COMMAND /usr/bin/python3 ${RC_APP_SCRIPTS}/check_time_step_study.py $<TARGET_FILE:rc_fdem>
+                   ${RC_APP_WORK}/validation.time_step_study
+                   ${RC_APP_SCENES}/validation_ss2a_coarse/scene.prm 1.0 0.5 0.25)
+  set_tests_properties(app.validation.time_step_study PROPERTIES LABELS "validation" TIMEOUT 600
+                       PROCESSORS 2)
+endif()
+
 # ------------------------------------------------------------------ restart
 # Checkpoint and restart (tests/scripts/check_restart.cmake, doc/checkpoint_restart.md):
 # a run stopped at a checkpoint (the test hook, SIGTERM, SIGKILL) and restarted must give

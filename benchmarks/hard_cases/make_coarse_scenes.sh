@@ -55,3 +55,17 @@ TEXT
   } > "$scenes/hard_fast_ss2a_${speed}ms/scene.prm"
   grep -q "set Initial velocity = 0; -$speed\$" "$scenes/hard_fast_ss2a_${speed}ms/scene.prm"
 done
+# The validation regression (tests/app_tests.cmake, label validation; doc/validation_impact.md):
+# SS2a's first impact on the same 50 mm rectangles, to 3 ms, with breaks.csv compared too.
+mkdir -p "$scenes/validation_ss2a_coarse"
+{ cat <<TEXT
+# Validation regression (tests/app_tests.cmake, label validation; doc/validation_impact.md):
+# the scene below to 3 ms, its history.csv, breaks.csv and summary against the references
+# beside it (tests/scripts/regenerate_references.sh). Written by
+# benchmarks/hard_cases/make_coarse_scenes.sh; do not edit by hand.
+TEXT
+  python3 "$here/../saatci_impact/make_scene.py" --structured --element-size 0.05 SS2a 0.01 0.003 \
+          "ss2a_coarse_validation" |
+  sed -e "s|set Directory        = .*|set Directory        = out|" \
+      -e "s|  set History interval = .*|&\\n  set Crack pictures   = false  # tests run without the pictures|"
+} > "$scenes/validation_ss2a_coarse/scene.prm"

@@ -8,7 +8,8 @@
 # SCENE: folder names under tests/scenes/ (default: every folder that has a
 # history.csv reference, i.e. cantilever struck_bar gmsh_bracket). Each scene runs
 # exactly as in its ctest (tests/scripts/run_regression.cmake: --threads 2, in a
-# scratch folder); its out/history.csv is copied over the reference and the
+# scratch folder); its out/history.csv (and out/breaks.csv, where the scene's folder
+# holds a breaks.csv reference) is copied over the reference and the
 # deterministic keys of out/summary.json are written to the reference
 # summary.json (tests/scripts/summary_keys.cmake). Afterwards, check the change
 # with `git diff --stat tests/scenes` and explain it in the commit message.
@@ -45,7 +46,7 @@ for scene in "${scenes[@]}"; do
   echo "== $scene"
   mkdir -p "$scratch/$scene/input" "$scratch/$scene/run"
   # the scene and its meshes, without the references
-  (cd "$src" && find . -maxdepth 1 -type f ! -name history.csv ! -name summary.json \
+  (cd "$src" && find . -maxdepth 1 -type f ! -name history.csv ! -name summary.json ! -name breaks.csv \
                  -exec cp {} "$scratch/$scene/input/" \;)
   (cd "$scratch/$scene/run" && "$app" --threads "$threads" "$scratch/$scene/input/scene.prm" \
      > "$scratch/$scene/log.txt" 2>&1) || {
@@ -55,6 +56,11 @@ for scene in "${scenes[@]}"; do
   }
   out="$scratch/$scene/run/out"
   cp "$out/history.csv" "$src/history.csv"
+  # a scene whose references include breaks.csv (the validation regression) gets it too
+  if [[ -f "$src/breaks.csv" ]]; then
+    cp "$out/breaks.csv" "$src/breaks.csv"
+    echo "   $(($(wc -l < "$src/breaks.csv") - 1)) breaks -> $src/breaks.csv"
+  fi
   cmake -DIN="$out/summary.json" -DOUT="$src/summary.json" -P "$here/summary_keys.cmake"
   echo "   $(($(wc -l < "$src/history.csv") - 1)) history rows -> $src/history.csv"
   echo "   $(tr -d '\n' < "$src/summary.json")"

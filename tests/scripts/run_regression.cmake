@@ -7,7 +7,8 @@
 # Runs SCENE_DIR/scene.prm (copied with its meshes to WORK_DIR/input) in
 # WORK_DIR/run; the scene writes to 'Output/Directory = out'. Asserts
 #  - exit status 0;
-#  - out/history.csv equals SCENE_DIR/history.csv within the tolerances
+#  - out/history.csv equals SCENE_DIR/history.csv within the tolerances, and so does
+#    out/breaks.csv where SCENE_DIR holds a breaks.csv reference
 #    (numdiff: two numbers are equal when their absolute OR their relative
 #    difference is within its tolerance; text fields, e.g. the header, and the
 #    number of rows and columns must match exactly);
@@ -61,5 +62,8 @@ function(rc_numdiff reference produced)
 endfunction()
 
 rc_numdiff("${SCENE_DIR}/history.csv" "${out}/history.csv")
+if(EXISTS "${SCENE_DIR}/breaks.csv") # the joints that broke: when, where, in which mode
+  rc_numdiff("${SCENE_DIR}/breaks.csv" "${out}/breaks.csv")
+endif()
 rc_summary_keys("${out}/summary.json" "${WORK_DIR}/summary_keys.json")
 rc_numdiff("${SCENE_DIR}/summary.json" "${WORK_DIR}/summary_keys.json")

@@ -99,6 +99,6 @@ function(rc_copy_scene_folder scene dest out)
   get_filename_component(scene_name "${scene}" NAME)
   rc_fresh_dir("${dest}")
   file(COPY "${scene_dir}/" DESTINATION "${dest}"
-       PATTERN "history.csv" EXCLUDE PATTERN "summary.json" EXCLUDE)
+       PATTERN "history.csv" EXCLUDE PATTERN "summary.json" EXCLUDE PATTERN "breaks.csv" EXCLUDE)
   set(${out} "${dest}/${scene_name}" PARENT_SCOPE)
 endfunction()
