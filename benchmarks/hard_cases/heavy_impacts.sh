@@ -13,27 +13,16 @@ exe="$(realpath "${3:-$here/../../build/rc_fdem}")"
 work="$here/work/heavy-a$aggregate-t$end_time"
 mkdir -p "$work"
 for beam in SS1a SS2a SS3a no_stirrups; do
-  specimen=$beam; [ "$beam" = no_stirrups ] && specimen=SS1a
+  specimen=$beam; stirrups=
+  [ "$beam" = no_stirrups ] && { specimen=SS1a; stirrups=--no-stirrups; }
   mkdir -p "$work/$beam"
   python3 "$here/../saatci_impact/make_scene.py" --mesh-dir "$work/meshes" --output "$work/$beam/scene.prm" \
-          "$specimen" "$aggregate" "$end_time" "${beam,,}_600kg"
+          $stirrups "$specimen" "$aggregate" "$end_time" "${beam,,}_600kg"
   sed -i -e "s|set Directory        = .*|set Directory        = out|" \
          -e "s|set Mass\( *\)= 211|set Mass\1= 600|" \
          -e "s|set VTU interval     = .*|set VTU interval     = 5e-3|" "$work/$beam/scene.prm"
   grep -q "set Mass *= 600" "$work/$beam/scene.prm" ||
     { echo "heavy_impacts.sh: the generated scene has no 211 kg weight to change" >&2; exit 1; }
-  if [ "$beam" = no_stirrups ]; then # the stirrups' bar line and its list entry removed
-    python3 - "$work/$beam/scene.prm" <<'PY'
-import sys
-text = open(sys.argv[1]).read()
-text = text.replace("set Bars        = bottom, top, stirrups", "set Bars        = bottom, top")
-start = text.index("subsection Bar stirrups")
-start = text.rindex("\nend\n", 0, start) + len("\nend\n")  # with the comment above it
-end = text.index("\nend\n", start) + len("\nend\n")
-open(sys.argv[1], "w").write("# SS1a's beam without its stirrups (benchmarks/hard_cases/heavy_impacts.sh)\n"
-                             + text[:start] + text[end:])
-PY
-  fi
 done
 [ "${SCENES_ONLY:-0}" = 1 ] && exit 0 # (only write the scenes)
 run() { cd "$work/$1" && OMP_WAIT_POLICY=PASSIVE "$exe" --threads 1 scene.prm > run.log 2>&1 || true; }

@@ -2,7 +2,8 @@
 # Writes the coarse 600 kg hard cases of the stability suite (tests/scenes/hard_600kg_*):
 # make_scene.py's Toronto beams on 50 mm rectangle meshes, drop-weight Mass = 600 kg with
 # its block made 300 x 569 mm (the same density, as heavy_impact.sh does), to 60 ms; and
-# SS1a's beam without its stirrups. usage: benchmarks/hard_cases/make_coarse_scenes.sh
+# SS1a's beam without its stirrups (make_scene.py --no-stirrups).
+# usage: benchmarks/hard_cases/make_coarse_scenes.sh
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 scenes="$here/../../tests/scenes"
@@ -14,30 +15,23 @@ preface() {
 # benchmarks/hard_cases/make_coarse_scenes.sh; do not edit by hand.
 TEXT
 }
-for specimen in SS1a SS2a SS3a; do
-  name="${specimen,,}"
+# tests run without the crack pictures (app.pictures.* test them)
+pictures_off="s|  set History interval = .*|&\\n  set Crack pictures = false  # tests run without the pictures (app.pictures.* test them)|"
+for beam in SS1a SS2a SS3a no_stirrups; do
+  specimen=$beam; stirrups=; note=
+  [ "$beam" = no_stirrups ] && { specimen=SS1a; stirrups=--no-stirrups; note=", and no stirrups"; }
+  name="${beam,,}"
   mkdir -p "$scenes/hard_600kg_$name"
-  { preface ","
-    python3 "$here/../saatci_impact/make_scene.py" --structured --element-size 0.05 "$specimen" 0.01 0.06 \
+  { preface "$note"
+    python3 "$here/../saatci_impact/make_scene.py" --structured --element-size 0.05 $stirrups "$specimen" 0.01 0.06 \
             "${name}_600kg_coarse" |
     sed -e "s|set Directory        = .*|set Directory        = out|" \
+        -e "$pictures_off" \
         -e "s|set Mass\( *\)= 211|set Mass\1= 600|" \
         -e "s|Upper right corner = 0.15, 0.661|Upper right corner = 0.15, 1.030|"
   } > "$scenes/hard_600kg_$name/scene.prm"
   grep -q "set Mass *= 600" "$scenes/hard_600kg_$name/scene.prm"
 done
-# SS1a without its stirrups (the bar line and its list entry removed)
-mkdir -p "$scenes/hard_600kg_no_stirrups"
-python3 - "$scenes/hard_600kg_ss1a/scene.prm" "$scenes/hard_600kg_no_stirrups/scene.prm" <<'PY'
-import sys
-text = open(sys.argv[1]).read()
-text = text.replace("its header describes,", "its header describes, and no stirrups")
-text = text.replace("set Bars        = bottom, top, stirrups", "set Bars        = bottom, top")
-text = text.replace("set Name        = ss1a_600kg_coarse", "set Name        = no_stirrups_600kg_coarse")
-start = text.index("subsection Bar stirrups")
-end = text.index("\nend\n", start) + len("\nend\n")
-open(sys.argv[2], "w").write(text[:start] + text[end:])
-PY
 # The fast impacts: SS2a's own 211 kg drop-weight (the generator's first impact, so only the
 # speed and the end time differ from make_scene.py's scene) at 20 and 50 m/s, to 15 and 10 ms.
 for speed in 20 50; do
@@ -51,6 +45,7 @@ TEXT
     python3 "$here/../saatci_impact/make_scene.py" --structured --element-size 0.05 SS2a 0.01 "$end" \
             "ss2a_${speed}ms_coarse" |
     sed -e "s|set Directory        = .*|set Directory        = out|" \
+        -e "$pictures_off" \
         -e "s|set Initial velocity = 0; -8\$|set Initial velocity = 0; -$speed|"
   } > "$scenes/hard_fast_ss2a_${speed}ms/scene.prm"
   grep -q "set Initial velocity = 0; -$speed\$" "$scenes/hard_fast_ss2a_${speed}ms/scene.prm"
@@ -66,6 +61,5 @@ mkdir -p "$scenes/validation_ss2a_coarse"
 TEXT
   python3 "$here/../saatci_impact/make_scene.py" --structured --element-size 0.05 SS2a 0.01 0.003 \
           "ss2a_coarse_validation" |
-  sed -e "s|set Directory        = .*|set Directory        = out|" \
-      -e "s|  set History interval = .*|&\\n  set Crack pictures   = false  # tests run without the pictures|"
+  sed -e "s|set Directory        = .*|set Directory        = out|" -e "$pictures_off"
 } > "$scenes/validation_ss2a_coarse/scene.prm"

@@ -9,8 +9,9 @@ first_impact_results.csv is quoted in the header.
 
 usage: make_scene.py SPECIMEN [AGGREGATE_SIZE=0.01] [END_TIME=0.03] [NAME=specimen in lower case]
                      [--element-size H=0.025] [--output FILE] [--mesh-dir DIR] [--remesh]
-                     [--structured | --structured-steel]
-(AGGREGATE_SIZE 0: no aggregate interlock, the paper's model)
+                     [--structured | --structured-steel] [--no-stirrups]
+(AGGREGATE_SIZE 0: no aggregate interlock, the paper's model; --no-stirrups: the beam without
+its stirrups, their bar line left out)
 
        make_scene.py --shipped
 writes the shipped scenes instead: parameters/saatci_common.prm, the fragment the three
@@ -68,6 +69,8 @@ arguments.add_argument("--supports", choices=("fixed", "as-built"), default="fix
                        "blocks on the bearings of the test rig, a pin under the left support and "
                        "a roller under the right one, the hold-downs on rollers at their tops, so "
                        "that the beam can turn on them and slide but not lift")
+arguments.add_argument("--no-stirrups", action="store_true",
+                       help="the beam without its stirrups: no 'Bar stirrups' line, Bars = bottom, top")
 arguments.add_argument("--shipped", action="store_true",
                        help="write parameters/saatci_common.prm and parameters/ss1a.prm, ss2a.prm, "
                        "ss3a.prm (the three impacts of each test)")
@@ -267,12 +270,19 @@ c_MPa = 2 * f_t_MPa
 G_f = concrete["G_f"]
 G_II = 10 * G_f
 n_stirrups = 2 * per_side
+bars = bar_sections(-2.41, 2.41, 0.0125, first_stirrup, n_stirrups, spacing, crack_spacing=CRACK_SPACING)
+bar_names = "bottom, top, stirrups"
+stirrups_comment = ""
+if args.no_stirrups:  # the stirrups' bar line (with its comment) left out
+    bars = "\n\n".join(b for b in bars.split("\n\n") if "subsection Bar stirrups" not in b)
+    bar_names = "bottom, top"
+    stirrups_comment = "# No stirrups (the bar line removed: --no-stirrups).\n"
 
 scene = f"""# Toronto drop-weight test {name} (Saatci & Vecchio 2009), first impact: a 211 kg
 # drop-weight at 8.0 m/s on a 300 x 50 mm steel plate at midspan of a 4.88 m beam
 # (250 x 410 mm) on supports 3.0 m apart with hold-downs above them. Plane stress,
 # thickness = beam width. Data: ../shared/data/saatci2009 (confidence noted there).
-# Modelling choices this file makes (not test data): the drop-weight is a 300 x 200 mm
+{stirrups_comment}# Modelling choices this file makes (not test data): the drop-weight is a 300 x 200 mm
 # steel block of the given mass, starting 1 mm above the plate; supports and
 # hold-downs are {supports_comment}; friction 0.3 at every contact;
 # E_c = 2 f_c / eps_0; G_f = 73 f_c^0.18 (fib MC 2010); c = 2 f_t; viscous damping 5e5 Pa s;
@@ -284,7 +294,7 @@ set Materials   = concrete, steel
 set Bodies      = beam, plate, weight, left_support, right_support, left_hold, right_hold
 set Probes      = midspan_deflection
 set Steels      = longitudinal, stirrup
-set Bars        = bottom, top, stirrups
+set Bars        = {bar_names}
 
 subsection Model
   set Plane model = plane stress
@@ -372,7 +382,7 @@ subsection Probe midspan_deflection
 end
 
 {steel_sections()}
-{bar_sections(-2.41, 2.41, 0.0125, first_stirrup, n_stirrups, spacing, crack_spacing=CRACK_SPACING)}
+{bars}
 """
 if args.output:
     with open(args.output, "w") as f:
