@@ -15,13 +15,20 @@ find_package(benchmark QUIET)
 
 # Flags for our own code; deal.II adds its own through deal_ii_setup_target.
 set(RC_FDEM_OPTIMIZATION "-O3" CACHE STRING "Optimisation flag of our code (-O2 or -O3; both build warning-free)")
-set(RC_FDEM_CXX_FLAGS -Wall -Wextra ${RC_FDEM_OPTIMIZATION} -fno-math-errno -ffp-contract=off)
+set(RC_FDEM_CXX_FLAGS -Wall -Wextra ${RC_FDEM_OPTIMIZATION} -fno-math-errno -ffp-contract=off
+    -fno-tree-slp-vectorize)
 if(RC_FDEM_NATIVE)
   list(APPEND RC_FDEM_CXX_FLAGS -march=native)
 endif()
 # The solver accumulates in a fixed order; value-changing optimisations stay off
 # (no -ffast-math), so that results do not depend on the thread count;
 # -fno-math-errno only lets sqrt and exp vectorise (errno is never read).
+# -fno-tree-slp-vectorize: GCC 12's straight-line vectoriser turns a pair like
+# (a b - c d, a e + c f) into one fused vfmaddsub even with -ffp-contract=off, and
+# whether it does depends on the code around it, so the last bits of a result (the
+# broken joints' separations) changed with unrelated edits. The time-step loops are
+# vectorised by the loop vectoriser (omp simd), which this leaves on.
+# tests/scripts/check_no_fused_multiply_add.sh guards the binary.
 
 # ---------------------------------------------------------------- library
 file(GLOB_RECURSE RC_FDEM_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)

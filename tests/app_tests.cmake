@@ -294,6 +294,13 @@ foreach(scene cantilever struck_bar gmsh_bracket)
 endforeach()
 
 # ------------------------------------------------------------------ determinism
+# No fused multiply-add in the binary: GCC 12 fused add/sub pairs despite
+# -ffp-contract=off, depending on the surrounding code, so an unrelated edit moved
+# the last bits of the broken joints' separations (see CMakeLists.txt).
+add_test(NAME app.determinism.no_fused_multiply_add
+         COMMAND sh ${RC_APP_SCRIPTS}/check_no_fused_multiply_add.sh $<TARGET_FILE:rc_fdem>)
+set_tests_properties(app.determinism.no_fused_multiply_add PROPERTIES LABELS determinism
+                     SKIP_REGULAR_EXPRESSION "SKIPPED: objdump")
 rc_app_test(determinism.threads determinism check_determinism.cmake
             -DSCENE_DIR=${RC_APP_SCENES}/determinism "-DTHREAD_COUNTS=1|2|3")
 set_tests_properties(app.determinism.threads PROPERTIES PROCESSORS 2)

@@ -198,7 +198,7 @@ namespace rc_fdem::app
                         "\"us_per_step\": %.4f}",
                         i == 0 ? "" : ",", json_escaped(names[i]).c_str(), seconds,
                         s.wall_time > 0.0 ? seconds / s.wall_time : 0.0,
-                        1e6 * seconds / std::max(1.0, double(s.n_steps)));
+                        1e6 * seconds / std::max(1.0, double(s.n_steps_run)));
           out += buffer;
         }
       return out + "\n  ]";
@@ -214,13 +214,14 @@ namespace rc_fdem::app
           << (s.interrupted ? "interrupted" : reason.empty() ? "finished" : "failed") << "\",\n";
       if (!reason.empty())
         out << "  \"reason\": \"" << json_escaped(reason) << "\",\n";
-      const double  rate = s.wall_time > 0.0 ? s.n_triangles * double(s.n_steps) / s.wall_time : 0.0;
+      const double  rate = s.wall_time > 0.0 ? s.n_triangles * double(s.n_steps_run) / s.wall_time : 0.0;
       char          buffer[2048];
       std::snprintf(buffer, sizeof buffer,
                     "  \"scene\": \"%s\",\n"
                     "  \"triangles\": %u,\n"
                     "  \"joints\": %u,\n"
                     "  \"steps\": %lu,\n"
+                    "  \"steps_run\": %lu,\n"
                     "  \"end_time_s\": %.9e,\n"
                     "  \"dt_s\": %.9e,\n"
                     "  \"dt_critical_s\": %.9e,\n"
@@ -231,7 +232,7 @@ namespace rc_fdem::app
                     "  \"triangle_steps_per_second\": %.4e,\n"
                     "  \"max_energy_residual\": %.6e,\n"
                     "  \"final_energy_residual\": %.6e%s",
-                    json_escaped(scene.name).c_str(), s.n_triangles, s.n_joints, s.n_steps, s.end_time, s.dt,
+                    json_escaped(scene.name).c_str(), s.n_triangles, s.n_joints, s.n_steps, s.n_steps_run, s.end_time, s.dt,
                     s.dt_critical, s.dt / s.dt_critical, s.dt_row_sum, s.n_threads, s.wall_time, rate,
                     s.max_relative_residual, s.final_relative_residual,
                     with_fracture ? fracture_keys(s).c_str() : "");
@@ -531,7 +532,8 @@ namespace rc_fdem::app
             std::max(1UL, static_cast<unsigned long>(std::llround(scene.output.checkpoint_interval / dt))) :
             0UL;
         std::vector<double>   probe_values(m.probes.size());
-        output::ProgressMeter progress(n_steps, dt, progress_interval);
+        const unsigned long   first_step = solver.n_steps(); // > 0 after a restart
+        output::ProgressMeter progress(n_steps, dt, progress_interval, first_step);
         // What each effect cost: set-up to here, the solver's own split of its steps,
         // and the rest of the loop (output, checks, the impact sequence).
         using Clock           = EffectCosts::Clock;
@@ -613,8 +615,9 @@ namespace rc_fdem::app
                 solver.step();
                 solver_seconds += std::chrono::duration<double>(Clock::now() - step_began).count();
               }
-            summary.n_steps  = solver.n_steps();
-            summary.end_time = solver.time();
+            summary.n_steps     = solver.n_steps();
+            summary.n_steps_run = solver.n_steps() - first_step;
+            summary.end_time    = solver.time();
             if (sequence)
               {
                 const bool all_done =
@@ -707,8 +710,9 @@ namespace rc_fdem::app
         if (sequence && sequence->all_done()) // the last impact ended by its own criterion
           save_checkpoint(speed_bound, impact_checkpoint_file_name(sequence->results().size()));
 
-        summary.n_steps   = solver.n_steps();
-        summary.end_time  = solver.time();
+        summary.n_steps     = solver.n_steps();
+        summary.n_steps_run = solver.n_steps() - first_step;
+        summary.end_time    = solver.time();
         summary.wall_time = wall_in_steps;
         if (sequence)
           {
@@ -729,10 +733,12 @@ namespace rc_fdem::app
              << " J, residual "
              << ledger.residual() << " J (" << ledger.relative_residual() << " of "
              << ledger.scale << " J)\n"
-             << "  " << summary.n_steps << " steps in " << wall_in_steps << " s: "
-             << summary.n_triangles * double(summary.n_steps) / wall_in_steps
+             << "  " << summary.n_steps_run << " steps in " << wall_in_steps << " s"
+             << (first_step > 0 ? " (since the restart at step " + std::to_string(first_step) + ")" :
+                                  std::string())
+             << ": " << summary.n_triangles * double(summary.n_steps_run) / wall_in_steps
              << " triangle-steps/s; what each effect cost:\n"
-             << summary.effect_costs.table(wall_in_steps, summary.n_steps);
+             << summary.effect_costs.table(wall_in_steps, summary.n_steps_run);
         for (const auto &p : m.force_passes)
           if (const std::string line = p->report(); !line.empty())
             tail << "\n  " << line;

@@ -45,8 +45,10 @@ namespace rc_fdem::output
     }
   } // namespace
 
-  ProgressMeter::ProgressMeter(const unsigned long n_steps, const double dt, const double interval)
+  ProgressMeter::ProgressMeter(const unsigned long n_steps, const double dt, const double interval,
+                               const unsigned long first_step)
     : n_steps(n_steps)
+    , first_step(first_step)
     , dt(dt)
     , interval(interval)
     , start(Clock::now())
@@ -70,7 +72,7 @@ namespace rc_fdem::output
   ProgressMeter::line(const unsigned long steps_done, const double time)
   {
     const double wall    = std::chrono::duration<double>(Clock::now() - start).count();
-    const double rate    = wall > 0.0 ? steps_done / wall : 0.0;
+    const double rate    = wall > 0.0 ? double(steps_done - first_step) / wall : 0.0;
     const double percent = n_steps > 0 ? 100.0 * double(steps_done) / double(n_steps) : 100.0;
     char         buffer[256];
     std::snprintf(buffer, sizeof buffer,

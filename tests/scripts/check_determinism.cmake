@@ -36,7 +36,7 @@ function(rc_comparable file out)
   get_filename_component(name "${file}" NAME)
   if(name STREQUAL "summary.json")
     file(READ "${file}" text)
-    string(REGEX REPLACE "\n *\"(threads|wall_time_s|triangle_steps_per_second)\": [^\n]*" "" text "${text}")
+    string(REGEX REPLACE "\n *\"(threads|steps_run|wall_time_s|triangle_steps_per_second)\": [^\n]*" "" text "${text}")
     # what each effect cost: wall times, and "threads waiting" on several threads only
     string(REGEX REPLACE ",\n  \"effects\": \\[[^]]*\\]" "" text "${text}")
   elseif(name STREQUAL "checkpoint.h5")

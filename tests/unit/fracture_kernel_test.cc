@@ -407,70 +407,124 @@ TEST(FractureKernel, StrengthFactorRisesAtTheSameRateForAnyTimeStep)
 // every point. Many joints, friction on, random node motions that grow from elastic
 // to broken; after each pass, every point's traction and state against
 // evaluate_concrete_joint() with the separations the pass computed and the state
-// the point had before the pass.
+// the point had before the pass. With the rate effect the short cut also finds the
+// strength factor where the limiter decides it without pow; the law then gets
+// rate_limited_dynamic_factor() of the point's opening rate, as the full path does.
+namespace
+{
+  void
+  expect_fast_pass_is_the_per_point_law(const bool rate_effect)
+  {
+    std::ostringstream s;
+    s << "set Name = many\nset Materials = c\nset Bodies = b\n"
+         "subsection Model\n set Thickness = 0.1\nend\n"
+         "subsection Material c\n set Fracture = true\n set Tensile strength = "
+      << f_t << "\n set Cohesion = " << cohesion << "\n set Friction coefficient = 0.8\n"
+      << " set Fracture energy mode I = " << G_I << "\n set Fracture energy mode II = " << G_II << "\n"
+      << (rate_effect ? " set Strain rate effect = true\n set Maximum strength factor = 2\n"
+                        " set Maximum strength factor rate = 1e5\n" :
+                        "")
+      << "end\nsubsection Body b\n set Material = c\n set Upper right corner = 0.04, 0.02\n"
+         " set Element size = 0.0025\nend\n";
+    app::Model m     = test_support::model_from_text(s.str(), "many_joints");
+    auto      &group = m.fracture_groups.at(0);
+    ASSERT_GT(group.joints.n_joints, 150u); // more than one chunk of 128
+    ASSERT_EQ(group.strain_rate_effect, rate_effect);
+    const double limit = joints::tensile_elastic_limit(group.law, group.law.max_element_size);
+    const std::vector<double> x0 = m.state.x, y0 = m.state.y;
+    const double              dt = 1e-7;
+
+    std::mt19937                           random(2024);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    unsigned int n_fast = 0, n_full = 0, n_compared = 0, n_slow = 0, n_between = 0;
+    std::vector<double> offset_x(x0.size(), 0.0), offset_y(y0.size(), 0.0);
+    for (unsigned int step = 0; step < 300; ++step)
+      {
+        // elastic, then broken; with the rate effect a slow drift on most steps, so that
+        // the rates span closing, below rate_s, inside the limiter's bounds and past them
+        const double amplitude = 0.2 * limit * std::pow(1.04, step);
+        const bool   jump      = !rate_effect || step % 4 == 0;
+        for (std::size_t i = 0; i < x0.size(); ++i)
+          {
+            if (jump)
+              offset_x[i] = amplitude * unit(random), offset_y[i] = amplitude * unit(random);
+            else
+              {
+                const double drift = amplitude * std::pow(10.0, -6.0 + 3.0 * unit(random)); // 1e-9 to 1e-3
+                offset_x[i] += drift * unit(random), offset_y[i] += drift * unit(random);
+              }
+            m.state.x[i] = x0[i] + offset_x[i], m.state.y[i] = y0[i] + offset_y[i];
+          }
+        // the joints of this pass (the pass compacts broken joints only afterwards, in the group)
+        const std::vector<joints::ConcreteJointPoint> before = group.points;
+        const std::vector<double>                     h(group.joints.element_size.begin(),
+                                                        group.joints.element_size.begin() + group.joints.n_joints);
+        group.pass(0, group.joints.n_joints, group, m.state, m.slots, dt);
+        ASSERT_EQ(group.points.size(), before.size()); // no compaction inside the pass
+        for (std::size_t q = 0; q < before.size(); ++q)
+          {
+            const auto &after = group.points[q];
+            joints::ConcreteJointState law_state = before[q].law;
+            const bool fast = law_state.damage == 0.0;
+            { // faces turned apart past the limit: broken by the pass before the law runs
+              const auto        &J = group.joints;
+              const unsigned int i = q / 2;
+              const double ax = m.state.x[J.node_a1[i]] - m.state.x[J.node_a0[i]];
+              const double ay = m.state.y[J.node_a1[i]] - m.state.y[J.node_a0[i]];
+              const double bx = m.state.x[J.node_b1[i]] - m.state.x[J.node_b0[i]];
+              const double by = m.state.y[J.node_b1[i]] - m.state.y[J.node_b0[i]];
+              if (ax * bx + ay * by < joints::detail::cos_turn_limit *
+                                        std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by)))
+                law_state.damage = 1.0;
+            }
+            double factor = 1.0;
+            if (rate_effect && law_state.damage == 0.0)
+              {
+                const double rate = (after.opening - before[q].opening) * (1.0 / dt) / h[q / 2];
+                factor = joints::rate_limited_dynamic_factor(group.dif, rate, law_state.strength_factor,
+                                                             group.max_factor_rate * dt);
+                const double up = law_state.strength_factor + group.max_factor_rate * dt;
+                const double down = law_state.strength_factor - group.max_factor_rate * dt;
+                n_slow += rate <= joints::dif_static_strain_rate;
+                n_between += rate > joints::dif_static_strain_rate && factor < up && factor > down;
+              }
+            const auto t = joints::evaluate_concrete_joint(group.law, h[q / 2], after.opening,
+                                                           after.sliding, factor, law_state);
+            ASSERT_EQ(std::memcmp(&t.normal, &after.normal_traction, sizeof(double)), 0) << q;
+            ASSERT_EQ(std::memcmp(&t.shear, &after.shear_traction, sizeof(double)), 0) << q;
+            ASSERT_EQ(std::memcmp(&law_state, &after.law, sizeof(law_state)), 0) << q;
+            (fast && law_state.damage == 0.0 ? n_fast : n_full) += 1;
+            ++n_compared;
+          }
+        // drop the broken joints as the solver does, so the next pass sees live joints only
+        joints::remove_broken_joints(group, m.slots, m.state, 0.0, step);
+      }
+    std::printf("fast pass vs law%s: %u point evaluations compared bit for bit (%u stayed intact, "
+                "%u damaged or past a limit), %zu joints broken",
+                rate_effect ? " (rate effect)" : "", n_compared, n_fast, n_full, group.broken.size());
+    if (rate_effect)
+      std::printf("; intact points at or below rate_s %u, with a factor inside the limiter's bounds %u",
+                  n_slow, n_between);
+    std::printf("\n");
+    EXPECT_GT(n_fast, 10000u);
+    EXPECT_GT(n_full, 10000u);
+    EXPECT_GT(group.broken.size(), 50u);
+    if (rate_effect)
+      {
+        EXPECT_GT(n_slow, 1000u);
+        EXPECT_GT(n_between, 50u);
+      }
+  }
+} // namespace
+
 TEST(FractureKernel, FastPassIsBitIdenticalToThePerPointLaw)
 {
-  std::ostringstream s;
-  s << "set Name = many\nset Materials = c\nset Bodies = b\n"
-       "subsection Model\n set Thickness = 0.1\nend\n"
-       "subsection Material c\n set Fracture = true\n set Tensile strength = "
-    << f_t << "\n set Cohesion = " << cohesion << "\n set Friction coefficient = 0.8\n"
-    << " set Fracture energy mode I = " << G_I << "\n set Fracture energy mode II = " << G_II
-    << "\nend\nsubsection Body b\n set Material = c\n set Upper right corner = 0.04, 0.02\n"
-       " set Element size = 0.0025\nend\n";
-  app::Model m     = test_support::model_from_text(s.str(), "many_joints");
-  auto      &group = m.fracture_groups.at(0);
-  ASSERT_GT(group.joints.n_joints, 150u); // more than one chunk of 128
-  const double limit = joints::tensile_elastic_limit(group.law, group.law.max_element_size);
-  const std::vector<double> x0 = m.state.x, y0 = m.state.y;
+  expect_fast_pass_is_the_per_point_law(false);
+}
 
-  std::mt19937                           random(2024);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  unsigned int n_fast = 0, n_full = 0, n_compared = 0;
-  for (unsigned int step = 0; step < 300; ++step)
-    {
-      const double amplitude = 0.2 * limit * std::pow(1.04, step); // elastic, then broken
-      for (std::size_t i = 0; i < x0.size(); ++i)
-        m.state.x[i] = x0[i] + amplitude * unit(random), m.state.y[i] = y0[i] + amplitude * unit(random);
-      // the joints of this pass (the pass compacts broken joints only afterwards, in the group)
-      const std::vector<joints::ConcreteJointPoint> before = group.points;
-      const std::vector<double>                     h(group.joints.element_size.begin(),
-                                                      group.joints.element_size.begin() + group.joints.n_joints);
-      group.pass(0, group.joints.n_joints, group, m.state, m.slots, 1e-7);
-      ASSERT_EQ(group.points.size(), before.size()); // no compaction inside the pass
-      for (std::size_t q = 0; q < before.size(); ++q)
-        {
-          const auto &after = group.points[q];
-          joints::ConcreteJointState law_state = before[q].law;
-          const bool fast = law_state.damage == 0.0;
-          { // faces turned apart past the limit: broken by the pass before the law runs
-            const auto        &J = group.joints;
-            const unsigned int i = q / 2;
-            const double ax = m.state.x[J.node_a1[i]] - m.state.x[J.node_a0[i]];
-            const double ay = m.state.y[J.node_a1[i]] - m.state.y[J.node_a0[i]];
-            const double bx = m.state.x[J.node_b1[i]] - m.state.x[J.node_b0[i]];
-            const double by = m.state.y[J.node_b1[i]] - m.state.y[J.node_b0[i]];
-            if (ax * bx + ay * by < joints::detail::cos_turn_limit *
-                                      std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by)))
-              law_state.damage = 1.0;
-          }
-          const auto t = joints::evaluate_concrete_joint(group.law, h[q / 2], after.opening,
-                                                         after.sliding, 1.0, law_state);
-          ASSERT_EQ(std::memcmp(&t.normal, &after.normal_traction, sizeof(double)), 0) << q;
-          ASSERT_EQ(std::memcmp(&t.shear, &after.shear_traction, sizeof(double)), 0) << q;
-          ASSERT_EQ(std::memcmp(&law_state, &after.law, sizeof(law_state)), 0) << q;
-          (fast && law_state.damage == 0.0 ? n_fast : n_full) += 1;
-          ++n_compared;
-        }
-      // drop the broken joints as the solver does, so the next pass sees live joints only
-      joints::remove_broken_joints(group, m.slots, m.state, 0.0, step);
-    }
-  std::printf("fast pass vs law: %u point evaluations compared bit for bit (%u stayed intact, "
-              "%u damaged or past a limit), %zu joints broken\n",
-              n_compared, n_fast, n_full, group.broken.size());
-  EXPECT_GT(n_fast, 10000u);
-  EXPECT_GT(n_full, 10000u);
-  EXPECT_GT(group.broken.size(), 50u);
+TEST(FractureKernel, FastPassWithTheRateEffectIsBitIdenticalToThePerPointLaw)
+{
+  expect_fast_pass_is_the_per_point_law(true);
 }
 
 // Broken at both Gauss points and open there, but crossed near one end (the faces

@@ -32,7 +32,8 @@ namespace rc_fdem::app
   struct RunSummary
   {
     unsigned int  n_triangles = 0, n_joints = 0, n_threads = 1;
-    unsigned long n_steps = 0;
+    unsigned long n_steps = 0;       // the run's steps, from t = 0
+    unsigned long n_steps_run = 0;   // of which this process did (fewer after a restart)
     double        dt = 0.0, dt_critical = 0.0, end_time = 0.0;
     double        dt_row_sum = 0.0; // the per-node bound dt_critical improves on
     double        wall_time = 0.0, max_relative_residual = 0.0, final_relative_residual = 0.0;

@@ -301,6 +301,36 @@ namespace rc_fdem::contact
   } // namespace potential_contact_detail
 
   /**
+   * True if a line through an edge of either triangle has the other triangle wholly
+   * beyond it, by more than 1e-8 of that edge's length (0.25 nm on a 25 mm edge). Then
+   * potential_contact() is exactly zero: its clipping errs by round-off, orders of
+   * magnitude below the margin, so every clipped polygon and edge segment comes out
+   * empty. A cheap test for the candidates of a fragmented zone, most of which are
+   * neighbours across open cracks whose boxes overlap though they do not.
+   */
+  inline bool
+  clearly_separated(const TriangleCorners &c, const TriangleCorners &t) noexcept
+  {
+    const auto beyond_an_edge_of = [](const TriangleCorners &p, const TriangleCorners &q) {
+      for (int i = 0; i < 3; ++i)
+        {
+          const int    j = (i + 1) % 3, k = (i + 2) % 3;
+          const double nx = p.y[j] - p.y[i], ny = p.x[i] - p.x[j]; // normal of edge i-j
+          const double line     = nx * p.x[i] + ny * p.y[i];
+          const double inward   = nx * p.x[k] + ny * p.y[k] > line ? 1.0 : -1.0; // p's side
+          const double margin   = 1e-8 * (nx * nx + ny * ny);
+          bool         all_beyond = true;
+          for (int v = 0; v < 3 && all_beyond; ++v)
+            all_beyond = inward * (nx * q.x[v] + ny * q.y[v] - line) < -margin;
+          if (all_beyond)
+            return true;
+        }
+      return false;
+    };
+    return beyond_an_edge_of(c, t) || beyond_an_edge_of(t, c);
+  }
+
+  /**
    * Potential contact force between a contactor and a target triangle, symmetric in
    * the two. `normal_penalty` p_n [Pa], `thickness` t_h [m]. A degenerate triangle
    * (zero area) gives a zero result. The force on the contactor as a whole points

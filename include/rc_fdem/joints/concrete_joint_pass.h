@@ -10,8 +10,11 @@
 // parabola of eq. 2 in tension and linear in sliding, and leaves the state alone.
 // The pass therefore runs in chunks of joints, in four loops (doc/performance.md,
 // "Fracture"):
+//   0. with the rate effect, the points' last opening, factor and damage into chunk arrays;
 //   1. frame, separations and the intact elastic tractions (vectorised), with a
-//      flag on every point below both elastic limits;
+//      flag on every point below both elastic limits; with the rate effect, loop
+//      1b does the tractions, at the strength factor where the limiter decides it
+//      without pow;
 //   2. the full law (damage, exp, mixed mode, strain rate) for all other points;
 //   3. forces into the slots (vectorised);
 //   4. work of the step and the points' last separation and traction, in joint order.
@@ -68,6 +71,38 @@ namespace rc_fdem::joints
         double normal, shear;
         bool   below_limits;
       };
+
+      /**
+       * coupled() at a strength factor k >= 1 of the rate effect: the law's operations at
+       * that factor (detail::current_strength), hence the same bits. k = 1 gives coupled().
+       */
+      Result
+      coupled_at_factor(const double h, const double opening, const double sliding, const double k) const
+      {
+        const double inv_h       = 1.0 / h;
+        const double stiffness   = normal_penalty * inv_h;
+        const double compression = stiffness * std::max(-opening, 0.0);
+        const double shear_strength = k * (cohesion + friction_coefficient * compression);
+        const double inv_k          = 1.0 / k;
+        const double x = opening * (inv_tensile_limit_per_size * inv_k * inv_h);
+        const double tangential_stiffness = tangential_penalty * inv_h;
+        const double elastic_shear        = tangential_stiffness * std::abs(sliding);
+        const double normal = opening < 0.0 ? stiffness * opening : (k * tensile_strength) * x * (2.0 - x);
+        const bool below_limits = (x <= 1.0) & (elastic_shear <= shear_strength);
+        return {normal, tangential_stiffness * sliding, below_limits};
+      }
+
+      /** normal_only() at a strength factor k >= 1 (see coupled_at_factor()). */
+      Result
+      normal_only_at_factor(const double h, const double opening, const double sliding, const double k) const
+      {
+        const double inv_h     = 1.0 / h;
+        const double stiffness = normal_penalty * inv_h;
+        const double inv_k     = 1.0 / k;
+        const double x         = opening * (inv_tensile_limit_per_size * inv_k * inv_h);
+        const double normal = opening < 0.0 ? stiffness * opening : (k * tensile_strength) * x * (2.0 - x);
+        return {normal, tangential_penalty / h * sliding, x <= 1.0};
+      }
 
       /** With shear softening: eq. 2 in tension, sliding linear up to the Mohr-Coulomb strength. */
       Result
@@ -138,8 +173,32 @@ namespace rc_fdem::joints
     alignas(64) double point_forces[chunk];
     alignas(64) bool   turned_apart[chunk]; // faces turned apart past the limit
     unsigned int       in_face_a[chunk], n_in_face_a = 0; // joints measured in face A's frame
+    // with the rate effect: per point, the last opening, factor and damage, and the
+    // factor of this pass where loop 1b found it (the damage as a double, not an
+    // intact flag: a bool array stops GCC from vectorising loop 1b)
+    alignas(64) double last_opening[2][chunk], last_factor[2][chunk], last_damage[2][chunk];
+    alignas(64) double new_factor[2][chunk];
+    constexpr bool     rate_in_loop_1 = strain_rate_effect && !with_energy;
 
-    // 1. Frame and separations; the tractions of intact points below their limits.
+    const double inv_dt = 1.0 / dt;
+    // per unit time, not per step: the DIF rises alike on every mesh and time step
+    const double max_factor_change = g.max_factor_rate * dt;
+
+    // 0. With the rate effect, what loop 1 needs of the points' history, out of the
+    //    array of structs (whose strided loads would stop loop 1 from vectorising).
+    if constexpr (rate_in_loop_1)
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int p = 0; p < 2; ++p)
+          {
+            const ConcreteJointPoint &point = points[2 * i + p];
+            last_opening[p][i] = point.opening, last_factor[p][i] = point.law.strength_factor;
+            last_damage[p][i] = point.law.damage;
+          }
+    const double *const __restrict dif_below = g.dif.bracket_below.data();
+    const double *const __restrict dif_above = g.dif.bracket_above.data();
+
+    // 1. Frame and separations; the tractions of intact points below their limits
+    //    (with the rate effect: loop 1b).
 #pragma omp simd
     for (unsigned int i = 0; i < n; ++i)
       {
@@ -159,7 +218,7 @@ namespace rc_fdem::joints
             const double o = dx * ty - dy * tx, s = dx * tx + dy * ty;
             opening[p][i] = o, sliding[p][i] = s;
             if constexpr (strain_rate_effect || with_energy)
-              below_elastic_limits[p][i] = false; // the rate needs pow; energy steps are rare
+              below_elastic_limits[p][i] = false; // energy steps are rare; the rate: loop 1b
             else
               {
                 const auto t = shear_softening ? intact_law.coupled(element_size[i], o, s) :
@@ -170,12 +229,32 @@ namespace rc_fdem::joints
           }
       }
 
+    // 1b. With the rate effect, per point: loop 2's rate and factor where the limiter
+    //     decides it without pow, the law's clamp of it (current_strength) and the
+    //     intact tractions at that factor. (A loop of its own: inside loop 1 the
+    //     bracket tables' gathers stop GCC from vectorising.)
+    if constexpr (rate_in_loop_1)
+      for (unsigned int p = 0; p < 2; ++p)
+        {
+#pragma omp simd
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              const double o = opening[p][i], s = sliding[p][i], h = element_size[i];
+              const double rate   = (o - last_opening[p][i]) * inv_dt / h;
+              bool         known;
+              const double factor = rate_limited_dynamic_factor_without_pow(
+                dif_below, dif_above, g.dif.max_strain_rate, rate, last_factor[p][i], max_factor_change, known);
+              const double k = std::min(law.max_strength_factor, std::max(1.0, factor));
+              const auto   t = shear_softening ? intact_law.coupled_at_factor(h, o, s, k) :
+                                                 intact_law.normal_only_at_factor(h, o, s, k);
+              normal[p][i] = t.normal, shear[p][i] = t.shear, new_factor[p][i] = k;
+              below_elastic_limits[p][i] = t.below_limits & known & (last_damage[p][i] == 0.0);
+            }
+        }
+
     // 2. The full law where damage can grow, or has: the original per-point code.
     //    (The damage is tested here, not in loop 1: its strided load in the array of
     //    structs stops GCC from vectorising loop 1.)
-    const double inv_dt = 1.0 / dt;
-    // per unit time, not per step: the DIF rises alike on every mesh and time step
-    const double max_factor_change = g.max_factor_rate * dt;
     for (unsigned int i = 0; i < n; ++i)
       {
         // Broken at both points, the joint is only the faces' compression, and the
@@ -213,7 +292,12 @@ namespace rc_fdem::joints
         {
           ConcreteJointPoint &point = points[2 * i + p];
           if (below_elastic_limits[p][i] && point.law.damage == 0.0)
-            continue; // intact and elastic: loop 1's tractions are the law's
+            {
+              // intact and elastic: loop 1's tractions are the law's, and so its factor
+              if constexpr (rate_in_loop_1)
+                point.law.strength_factor = new_factor[p][i];
+              continue;
+            }
           const double        h     = element_size[i];
           const double        o = opening[p][i], s = sliding[p][i];
           double              factor = 1.0;

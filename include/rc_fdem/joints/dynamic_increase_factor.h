@@ -110,6 +110,34 @@ namespace rc_fdem::joints
   }
 
   /**
+   * rate_limited_dynamic_factor() without branches and without pow, for a loop that
+   * vectorises: the same bits wherever `known` comes out true. Known are the rates at
+   * or below rate_s (the DIF is 1) and those whose bracket lies wholly past the
+   * limiter's bounds; elsewhere the DIF needs pow. `below` / `above`: the parameters'
+   * bracket tables. (`known` is an argument, not a member of a returned struct, and
+   * the index a 64-bit min / max, not a ternary: so GCC 12 vectorises the caller.)
+   */
+  inline double
+  rate_limited_dynamic_factor_without_pow(const double *below, const double *above,
+                                          const double max_strain_rate, const double strain_rate,
+                                          const double previous, const double max_change,
+                                          bool &known) noexcept
+  {
+    const double       up = previous + max_change, down = previous - max_change;
+    const double       ratio   = std::min(max_strain_rate, strain_rate) / dif_static_strain_rate;
+    const std::int64_t bits    = __builtin_bit_cast(std::int64_t, ratio);
+    const std::int64_t bracket = ((bits >> 46) & 0x1ffff) - 1023 * dif_steps_per_octave;
+    const std::int64_t b = std::min<std::int64_t>(dif_brackets - 1, std::max<std::int64_t>(0, bracket));
+    const bool   in_table = b == bracket; // b: a valid index in every lane
+    const bool   slow     = !(strain_rate > dif_static_strain_rate); // also NaN: the DIF is 1
+    const double lowest = below[b], highest = above[b + 1]; // the DIF in the bracket
+    const bool   rises  = in_table & (lowest >= up);
+    const bool   falls  = in_table & (highest <= down);
+    known               = slow | rises | falls;
+    return slow ? std::min(up, std::max(down, 1.0)) : rises ? up : down;
+  }
+
+  /**
    * limit_factor_change(previous, tensile_dynamic_increase_factor(p, strain_rate),
    * max_change), bit for bit, without `pow` where the limiter clamps anyway: the
    * octave of the rate brackets the DIF (parameters' octave tables), and when the

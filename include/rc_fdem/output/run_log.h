@@ -39,8 +39,9 @@ namespace rc_fdem::output
   class ProgressMeter
   {
   public:
-    /** `interval` <= 0: a line at every check. */
-    ProgressMeter(unsigned long n_steps, double dt, double interval);
+    /** `interval` <= 0: a line at every check. `first_step`: where this process
+     *  started (a restart's step), so that the rate counts the steps it has done. */
+    ProgressMeter(unsigned long n_steps, double dt, double interval, unsigned long first_step = 0);
 
     /** Whether a line is due after `steps_done` steps. */
     bool
@@ -52,7 +53,7 @@ namespace rc_fdem::output
 
   private:
     using Clock = std::chrono::steady_clock;
-    unsigned long     n_steps;
+    unsigned long     n_steps, first_step;
     double            dt, interval;
     Clock::time_point start, last;
   };
