@@ -433,6 +433,10 @@ namespace rc_fdem::app
                        " % of its undamped value" :
                      std::string())
                << "; the per-node row-sum bound is " << seconds(m.critical.dt_row_sum)
+               << (m.critical.mass_splits > 0 ?
+                     ", improved on by " + std::to_string(m.critical.mass_splits) +
+                       " round(s) of the mass split" :
+                     std::string())
                << ")\n"
                << (dt > m.critical.dt_critical ?
                      "  warning: dt exceeds dt_critical ('Time/Safety factor' above 1): stability is "

@@ -2,9 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace rc_fdem::rebar
 {
+  namespace
+  {
+    /**
+     * The bar's direction across a joint: the mean of the unit directions (ux, uy) of
+     * its elements a and b, normalised; a's own where the bar folds back on itself.
+     */
+    std::pair<double, double>
+    mean_direction(const double *ux, const double *uy, const unsigned int a, const unsigned int b)
+    {
+      const double sx = ux[a] + ux[b], sy = uy[a] + uy[b];
+      const double norm = std::sqrt(sx * sx + sy * sy); // |sum of two unit vectors| <= 2
+      if (norm > 0.0)
+        return {sx / norm, sy / norm};
+      return {ux[a], uy[a]};
+    }
+  } // namespace
+
   void
   RebarPass::initialise_state()
   {
@@ -209,13 +227,8 @@ namespace rc_fdem::rebar
   std::pair<double, double>
   RebarPass::crossing_direction(const unsigned int j) const
   {
-    const auto  &J  = bar_joints;
-    const double ux = direction_x[J.element_a[j]] + direction_x[J.element_b[j]];
-    const double uy = direction_y[J.element_a[j]] + direction_y[J.element_b[j]];
-    const double norm = std::sqrt(ux * ux + uy * uy); // |sum of two unit vectors| <= 2
-    if (norm > 0.0)
-      return {ux / norm, uy / norm};
-    return {direction_x[J.element_a[j]], direction_y[J.element_a[j]]}; // a bar folded back
+    return mean_direction(direction_x.data(), direction_y.data(), bar_joints.element_a[j],
+                          bar_joints.element_b[j]);
   }
 
   double
@@ -258,9 +271,8 @@ namespace rc_fdem::rebar
           J.area[j] * E_s * bond.strength_factor_kfc() / (4.0 * bond.bar_diameter() * J.adjacent_factor[j]);
         // along the bar: the bonded penalty or the open joint's slip tangent; across it: the
         // bonded penalty or the dowels
-        double vx = ux[J.element_a[j]] + ux[J.element_b[j]], vy = uy[J.element_a[j]] + uy[J.element_b[j]];
-        const double norm = std::sqrt(vx * vx + vy * vy);
-        vx = norm > 0.0 ? vx / norm : ux[J.element_a[j]], vy = norm > 0.0 ? vy / norm : uy[J.element_a[j]];
+        // (the reference directions: the bound is taken on the undeformed bars)
+        const auto [vx, vy] = mean_direction(ux.data(), uy.data(), J.element_a[j], J.element_b[j]);
         const double directions[2][3] = {
           {vx, vy, std::max(J.axial_penalty[j], slip_tangent)},
           {-vy, vx, std::max(J.transverse_penalty[j], J.count[j] * bond.dowel_shear_stiffness())}};
