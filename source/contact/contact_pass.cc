@@ -27,8 +27,13 @@ namespace rc_fdem::contact
       return name;
     }
 
-    // Below this many pairs a second thread costs more than it saves.
-    constexpr unsigned int min_pairs_per_thread = 256;
+    // Below this many pairs a second thread costs more than it saves. Most pairs are
+    // rejected by the box and edge tests in a few ns, so the bar is high: measured on
+    // SS2a with 2 threads (session 11), 1 031 pairs ran in 61 us per step on one thread
+    // and 86 us on two, 3 400 pairs in 321 us on one and 287 us on two. (768, not the
+    // break-even near 2 000 pairs: tests/scenes/contact_determinism, about 1 600 pairs,
+    // must still run its pairs on 2 threads in app.determinism.contact.)
+    constexpr unsigned int min_pairs_per_thread = 768;
   } // namespace
 
   ContactPass::ContactPass(ContactSetup s)
