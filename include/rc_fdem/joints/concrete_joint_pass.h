@@ -88,7 +88,7 @@ namespace rc_fdem::joints
         const double tangential_stiffness = tangential_penalty * inv_h;
         const double elastic_shear        = tangential_stiffness * std::abs(sliding);
         const double normal = opening < 0.0 ? stiffness * opening : (k * tensile_strength) * x * (2.0 - x);
-        const bool below_limits = (x <= 1.0) & (elastic_shear <= shear_strength);
+        const bool below_limits = (x <= 1.0) & (elastic_shear <= shear_strength); // &: no branch
         return {normal, tangential_stiffness * sliding, below_limits};
       }
 
@@ -104,32 +104,19 @@ namespace rc_fdem::joints
         return {normal, tangential_penalty / h * sliding, x <= 1.0};
       }
 
-      /** With shear softening: eq. 2 in tension, sliding linear up to the Mohr-Coulomb strength. */
+      /** With shear softening: eq. 2 in tension, sliding linear up to the Mohr-Coulomb strength.
+       *  (k = 1: the products with k are exact, so these are the bits of the law at factor 1.) */
       Result
       coupled(const double h, const double opening, const double sliding) const
       {
-        const double inv_h       = 1.0 / h;
-        const double stiffness   = normal_penalty * inv_h;
-        const double compression = stiffness * std::max(-opening, 0.0);
-        const double shear_strength = cohesion + friction_coefficient * compression; // k = 1
-        const double x = opening * (inv_tensile_limit_per_size * inv_h);
-        const double tangential_stiffness = tangential_penalty * inv_h;
-        const double elastic_shear        = tangential_stiffness * std::abs(sliding);
-        const double normal = opening < 0.0 ? stiffness * opening : tensile_strength * x * (2.0 - x);
-        // &, not &&: no branch in the loop
-        const bool below_limits = (x <= 1.0) & (elastic_shear <= shear_strength);
-        return {normal, tangential_stiffness * sliding, below_limits};
+        return coupled_at_factor(h, opening, sliding, 1.0);
       }
 
       /** Without shear softening: the law sees no sliding; sliding is the penalty p_t / h. */
       Result
       normal_only(const double h, const double opening, const double sliding) const
       {
-        const double inv_h     = 1.0 / h;
-        const double stiffness = normal_penalty * inv_h;
-        const double x         = opening * (inv_tensile_limit_per_size * inv_h);
-        const double normal = opening < 0.0 ? stiffness * opening : tensile_strength * x * (2.0 - x);
-        return {normal, tangential_penalty / h * sliding, x <= 1.0};
+        return normal_only_at_factor(h, opening, sliding, 1.0);
       }
     };
   } // namespace detail
@@ -194,8 +181,6 @@ namespace rc_fdem::joints
             last_opening[p][i] = point.opening, last_factor[p][i] = point.law.strength_factor;
             last_damage[p][i] = point.law.damage;
           }
-    const double *const __restrict dif_below = g.dif.bracket_below.data();
-    const double *const __restrict dif_above = g.dif.bracket_above.data();
 
     // 1. Frame and separations; the tractions of intact points below their limits
     //    (with the rate effect: loop 1b).
@@ -236,6 +221,8 @@ namespace rc_fdem::joints
     if constexpr (rate_in_loop_1)
       for (unsigned int p = 0; p < 2; ++p)
         {
+          const double *const __restrict dif_below = g.dif.bracket_below.data();
+          const double *const __restrict dif_above = g.dif.bracket_above.data();
 #pragma omp simd
           for (unsigned int i = 0; i < n; ++i)
             {

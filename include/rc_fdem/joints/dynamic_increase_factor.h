@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -149,22 +148,11 @@ namespace rc_fdem::joints
   rate_limited_dynamic_factor(const TensileDifParameters &p, const double strain_rate,
                               const double previous, const double max_change) noexcept
   {
-    if (strain_rate > dif_static_strain_rate)
-      {
-        // the ratio as tensile_dynamic_increase_factor() forms it; its bracket from the
-        // exponent and the mantissa's leading 6 bits (ratio >= 1: a normal number)
-        const double ratio = std::min(p.max_strain_rate, strain_rate) / dif_static_strain_rate;
-        std::uint64_t bits;
-        std::memcpy(&bits, &ratio, sizeof bits);
-        const int bracket = int((bits >> 46) & 0x1ffff) - 1023 * dif_steps_per_octave;
-        if (bracket >= 0 && bracket < dif_brackets)
-          {
-            if (p.bracket_below[bracket] >= previous + max_change)
-              return previous + max_change;
-            if (p.bracket_above[bracket + 1] <= previous - max_change)
-              return previous - max_change;
-          }
-      }
-    return limit_factor_change(previous, tensile_dynamic_increase_factor(p, strain_rate), max_change);
+    bool         known;
+    const double factor = rate_limited_dynamic_factor_without_pow(
+      p.bracket_below.data(), p.bracket_above.data(), p.max_strain_rate, strain_rate, previous,
+      max_change, known);
+    return known ? factor :
+                   limit_factor_change(previous, tensile_dynamic_increase_factor(p, strain_rate), max_change);
   }
 } // namespace rc_fdem::joints
