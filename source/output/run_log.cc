@@ -6,6 +6,14 @@
 
 namespace rc_fdem::output
 {
+  std::string
+  seconds_text(const double seconds)
+  {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.4g s", seconds);
+    return buffer;
+  }
+
   RunLog::RunLog(std::ostream &console)
     : console(console)
   {}

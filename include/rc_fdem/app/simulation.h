@@ -3,6 +3,7 @@
 #include <rc_fdem/app/impact_sequence.h>
 #include <rc_fdem/app/model.h>
 #include <rc_fdem/app/run_checkpoint.h>
+#include <rc_fdem/app/run_summary.h>
 #include <rc_fdem/app/scene.h>
 #include <rc_fdem/output/output_directory.h>
 #include <rc_fdem/time/effect_costs.h>
@@ -15,40 +16,6 @@
 
 namespace rc_fdem::app
 {
-  /** A run that started but could not finish (energy residual past its bound, NaN). */
-  class RunError : public std::runtime_error
-  {
-  public:
-    explicit RunError(const std::string &what, std::string output_folder = "")
-      : std::runtime_error(what)
-      , output_folder(std::move(output_folder))
-    {}
-
-    /** Where the failed run's files are ('<dir>.failed'); empty: not known yet. */
-    std::string output_folder;
-  };
-
-  /** Figures of a finished run, as written to summary.json. */
-  struct RunSummary
-  {
-    unsigned int  n_triangles = 0, n_joints = 0, n_threads = 1;
-    unsigned long n_steps = 0;       // the run's steps, from t = 0
-    unsigned long n_steps_run = 0;   // of which this process did (fewer after a restart)
-    double        dt = 0.0, dt_critical = 0.0, end_time = 0.0;
-    double        dt_row_sum = 0.0; // the per-node bound dt_critical improves on
-    double        wall_time = 0.0, max_relative_residual = 0.0, final_relative_residual = 0.0;
-    // scenes with fracture only (written to summary.json only then)
-    unsigned int  n_damaged_joints = 0, n_broken_joints = 0;
-    double        fracture_dissipation = 0.0;
-    // scenes with impacts only: one per impact (written to summary.json only then)
-    std::vector<StageResult> stages;
-    // a graceful stop (SIGINT, SIGTERM): the run wrote its checkpoint and stopped early
-    bool          interrupted = false;
-    std::string   output_folder, checkpoint_file; // where the run's files and checkpoint are
-    // wall time per effect over wall_time: set-up, the solver's effects, the loop's output
-    EffectCosts   effect_costs;
-  };
-
   /**
    * One run of a scene: checks the output folder and builds the model (every input
    * check happens here, before any file is written), then integrates to the end
@@ -104,6 +71,34 @@ namespace rc_fdem::app
     run();
 
   private:
+    // What one call of run() works with (simulation.cc); run() is the steps below.
+    struct ActiveRun;
+    void
+    open_log(ActiveRun &run);
+    void
+    carry_earlier_outputs(ActiveRun &run);
+    void
+    make_solver(ActiveRun &run);
+    void
+    plan_steps(ActiveRun &run) const;
+    void
+    open_outputs(ActiveRun &run);
+    void
+    integrate(ActiveRun &run);
+    RunSummary
+    stop_interrupted(ActiveRun &run);
+    RunSummary
+    finish(ActiveRun &run);
+    [[noreturn]] void
+    fail(ActiveRun &run, const std::exception &e);
+    // parts of the steps above
+    void
+    save_checkpoint(ActiveRun &run, const std::string &file_name);
+    void
+    record_costs(ActiveRun &run, EffectCosts::Clock::time_point end) const;
+    void
+    record_fracture(ActiveRun &run) const;
+
     const Scene            &scene;
     unsigned int            n_threads;
     output::OutputDirectory folder; // checked before the model is built

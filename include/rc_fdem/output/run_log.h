@@ -7,6 +7,10 @@
 
 namespace rc_fdem::output
 {
+  /** A time as the run log prints it: "1.234e-05 s" (4 significant digits). */
+  std::string
+  seconds_text(double seconds);
+
   /**
    * What a run tells its user: every line goes to the console at once (flushed, so a
    * redirected or killed run keeps what it printed) and, once a file is attached, to
