@@ -194,10 +194,15 @@ namespace rc_fdem::contact
   }
 
   void
+  ContactPass::follow_fracture(const NodalState & /*state*/)
+  {
+    open_broken_faces(steps % damage_scan_interval == 0);
+  }
+
+  void
   ContactPass::add_forces(const NodalState &state, NodalLoads &loads, const double /*time*/,
                           const double dt, const bool /*with_energy*/)
   {
-    open_broken_faces(steps % damage_scan_interval == 0);
     const unsigned int n_candidates = candidates.size();
     candidate_node_x.resize(3 * n_candidates);
     candidate_node_y.resize(3 * n_candidates);
@@ -218,7 +223,9 @@ namespace rc_fdem::contact
     const double       t_h = setup.thickness, mu = setup.friction_coefficient;
     const double       spring_per_penalty = setup.tangential_penalty_ratio * t_h;
     const auto        &body = setup.triangle_body;
-    const int threads = std::max(1u, std::min(setup.n_threads, n_pairs / min_pairs_per_thread));
+    // inside the solver's parallel region the pass runs on the thread that took it
+    const int threads =
+      omp_in_parallel() ? 1 : std::max(1u, std::min(setup.n_threads, n_pairs / min_pairs_per_thread));
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (unsigned int p = 0; p < n_pairs; ++p)
       {

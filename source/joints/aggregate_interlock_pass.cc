@@ -82,10 +82,15 @@ namespace rc_fdem::joints
   }
 
   void
+  AggregateInterlockPass::follow_fracture(const NodalState &state)
+  {
+    take_up_broken_joints(state);
+  }
+
+  void
   AggregateInterlockPass::add_forces(const NodalState &state, NodalLoads &loads, const double /*time*/,
                                      const double /*dt*/, const bool /*with_energy*/)
   {
-    take_up_broken_joints(state);
     const double *const x = state.x.data();
     const double *const y = state.y.data();
     bool         any_separated = false;

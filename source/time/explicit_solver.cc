@@ -90,10 +90,14 @@ namespace rc_fdem
           name += g.strain_rate_effect ? ", rate effect)" : ")";
           fracture_cost.push_back(costs.add(name));
         }
+    // Passes run beside the joint blocks, on the thread that takes them, where there
+    // are joint blocks to share the time with; otherwise before the region, where they
+    // may use the threads themselves.
+    const bool with_joint_blocks = n_joint_blocks > 0 || !n_fracture_blocks.empty();
     for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
       {
         pass_cost.push_back(costs.add(parts.force_passes[p]->effect_name()));
-        (parts.force_passes[p]->reads_fracture_groups() ? passes_before : passes_beside).push_back(p);
+        (with_joint_blocks ? passes_beside : passes_before).push_back(p);
       }
     if (threads > 1)
       waiting_cost = costs.add("threads waiting (load imbalance)");
@@ -121,6 +125,12 @@ namespace rc_fdem
     const unsigned int n_jnt = parts.joints.n_joints;
     const unsigned int n_groups = fracture_blocks.size();
     auto clock = Clock::now();
+    // what the passes read of the fracture groups, before the joint pass writes them
+    for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
+      {
+        parts.force_passes[p]->follow_fracture(parts.state);
+        clock = costs.charge_since(pass_cost[p], clock);
+      }
     for (const unsigned int p : passes_before)
       {
         parts.force_passes[p]->add_forces(parts.state, *parts.loads, current_time, dt, with_energy);
@@ -142,10 +152,10 @@ namespace rc_fdem
         seconds[effect] += std::chrono::duration<double>(now - tick).count();
         tick = now;
       };
-      // Passes that read only positions and velocities (bars, settling) run on one
-      // thread while the others take joint blocks; the blocks are dynamic so that
-      // this thread joins them when it is done. Every block writes its own slots and
-      // result, summed in block order: the same bits whoever runs which block.
+      // The force passes (contact, bars, interlock, settling) run on one thread, in
+      // their order, while the others take joint blocks; the blocks are dynamic so
+      // that this thread joins them when it is done. Every block writes its own slots
+      // and result, summed in block order: the same bits whoever runs which block.
       if (!passes_beside.empty())
         {
 #pragma omp single nowait

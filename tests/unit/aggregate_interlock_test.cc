@@ -103,6 +103,7 @@ namespace
     {
       state.x[2] = s, state.x[3] = L + s, state.y[2] = state.y[3] = -w;
       loads.resize(4);
+      pass->follow_fracture(state);
       pass->add_forces(state, loads, 0.0, 1e-7, true);
       return loads.fx[0] + loads.fx[1];
     }

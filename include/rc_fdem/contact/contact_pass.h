@@ -74,11 +74,9 @@ namespace rc_fdem::contact
       return friction_dissipation;
     }
 
-    bool
-    reads_fracture_groups() const override
-    {
-      return true; // broken joints and damage
-    }
+    /** New broken joints (and, every few steps, damaged ones) join the pass. */
+    void
+    follow_fracture(const NodalState &state) override;
 
     std::string
     effect_name() const override

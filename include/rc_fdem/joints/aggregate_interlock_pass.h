@@ -40,11 +40,9 @@ namespace rc_fdem::joints
       return work - stored;
     }
 
-    bool
-    reads_fracture_groups() const override
-    {
-      return true; // broken joints and damage
-    }
+    /** Joints broken in the last step get their interlock springs. */
+    void
+    follow_fracture(const NodalState &state) override;
 
     std::string
     effect_name() const override

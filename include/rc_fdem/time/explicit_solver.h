@@ -40,8 +40,10 @@ namespace rc_fdem
    * Explicit central-difference time integration with lumped mass. One step is one
    * parallel region with two work-shared loops: the joint pass (bond forces into
    * edge slots) and the fused triangle pass (internal force + slots + gravity, then
-   * the update of the triangle's own nodes). Force passes (contact, bars) run before
-   * the region and leave their forces as nodal loads that the triangle pass adds. Work is split into fixed blocks whose
+   * the update of the triangle's own nodes). Force passes (contact, bars, interlock)
+   * read what changed in the fracture groups before the region, then run beside the
+   * joint blocks on one thread and leave their forces as nodal loads that the triangle
+   * pass adds. Work is split into fixed blocks whose
    * partial sums are added in block order, so every result is identical on any
    * number of threads. The kernel variant (damping, gravity, joints, nodal loads) is chosen once
    * here; the time loop has no test of what the scene contains.
@@ -166,8 +168,8 @@ namespace rc_fdem
     std::vector<unsigned int> fracture_cost, pass_cost;
     // seconds per thread and effect inside the parallel region (each thread's own share)
     std::vector<double> region_seconds;
-    // force passes before the parallel region (they read the fracture groups) and
-    // beside the joint blocks (they do not)
+    // force passes run before the parallel region (a scene without joints) or beside
+    // the joint blocks
     std::vector<unsigned int> passes_before, passes_beside;
 
     double        current_time = 0.0;

@@ -58,14 +58,15 @@ namespace rc_fdem
     dissipated_energy() const = 0;
 
     /**
-     * Whether the pass reads the fracture groups (joint states, broken joints), which
-     * the joint pass writes: such a pass runs before the step's parallel region; the
-     * others run beside the joint blocks, on the thread that takes them.
+     * The part of a step that reads the fracture groups (joints broken in the last
+     * step, damage), which the joint pass writes: called once per step before the
+     * step's parallel region, at x(n). add_forces() then runs beside the joint blocks,
+     * so it must read only the nodal state and the pass's own data. None by default.
      */
-    virtual bool
-    reads_fracture_groups() const
+    virtual void
+    follow_fracture(const NodalState &state)
     {
-      return false;
+      (void)state;
     }
 
     /** The effect's name in the run's cost table (summary.json "effects"). */
