@@ -10,6 +10,20 @@ namespace rc_fdem::app
 {
   using output::seconds_text;
 
+  namespace
+  {
+    // each force pass's terms of the ledger, by name: "contact (...): stored X J, dissipated Y J, "
+    std::string
+    pass_terms(const Model &model)
+    {
+      std::ostringstream out;
+      for (const auto &p : model.force_passes)
+        out << p->effect_name() << ": stored " << p->stored_energy() << " J, dissipated "
+            << p->dissipated_energy() << " J, ";
+      return out.str();
+    }
+  } // namespace
+
   std::string
   run_header(const Scene &scene, const Model &model, const unsigned int n_threads, const double dt,
              const unsigned long n_steps, const std::string &final_folder,
@@ -58,9 +72,8 @@ namespace rc_fdem::app
     std::ostringstream tail;
     tail << "  energy: kinetic " << ledger.kinetic << " J, strain " << ledger.strain
          << " J, bond " << ledger.bond << " J, viscous " << ledger.viscous
-         << " J, fracture " << ledger.fracture << " J, force passes (contact, bars, interlock) stored "
-         << ledger.other_stored << " J, dissipated " << ledger.other_dissipated
-         << " J, external work " << ledger.external_work
+         << " J, fracture " << ledger.fracture << " J, " << pass_terms(model)
+         << "external work " << ledger.external_work
          << (with_sequence ? " J, weight handling " + std::to_string(ledger.weight_handling) +
                           " J, settling " + std::to_string(ledger.settling) :
                         std::string())

@@ -237,13 +237,9 @@ namespace rc_fdem::contact
             t.x[k] = state.x[k * n + b], t.y[k] = state.y[k * n + b];
           }
         pair_dissipation[p] = pair_spring_energy[p] = 0.0;
-        // boxes of now, then the edges: most candidates of a detection are not touching
-        const bool apart = std::max({c.x[0], c.x[1], c.x[2]}) <= std::min({t.x[0], t.x[1], t.x[2]}) ||
-                           std::max({t.x[0], t.x[1], t.x[2]}) <= std::min({c.x[0], c.x[1], c.x[2]}) ||
-                           std::max({c.y[0], c.y[1], c.y[2]}) <= std::min({t.y[0], t.y[1], t.y[2]}) ||
-                           std::max({t.y[0], t.y[1], t.y[2]}) <= std::min({c.y[0], c.y[1], c.y[2]});
+        // most candidates of a detection are not touching
         ContactResult &r = pair_result[p];
-        if (apart || clearly_separated(c, t))
+        if (clearly_separated(c, t))
           {
             pair_touching[p]       = 0;
             pair_friction[p].slip  = 0.0;

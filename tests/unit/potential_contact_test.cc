@@ -15,6 +15,7 @@ using rc_fdem::contact::ContactResult;
 using rc_fdem::contact::FrictionState;
 using rc_fdem::contact::TriangleCorners;
 using rc_fdem::contact::add_tangential_force;
+using rc_fdem::contact::clearly_separated;
 using rc_fdem::contact::coulomb_friction;
 using rc_fdem::contact::potential_contact;
 using rc_fdem::contact::tangential_slip_increment;
@@ -144,6 +145,48 @@ TEST(PotentialContact, RandomNeighboursSharingAnEdgeGiveExactlyZero)
       const TriangleCorners c = tri(x0, y0, x1, y1, mx - s * ey, my + s * ex);
       const TriangleCorners t = tri(x1, y1, x0, y0, mx + s * ey - 0.3 * q * ex, my - s * ex - 0.3 * q * ey);
       expect_exactly_zero(potential_contact(c, t, p_n, thickness));
+    }
+}
+
+// The contact pass skips pairs that clearly_separated() finds apart: for them the
+// potential must be exactly zero, and overlapping pairs must never be taken as apart.
+TEST(PotentialContact, ClearlySeparatedPairsHaveExactlyZeroPotential)
+{
+  const TriangleCorners c = tri(0.0, 0.0, 1.0, 0.0, 0.0, 1.0);
+  EXPECT_TRUE(clearly_separated(c, tri(5.0, 5.0, 6.0, 5.0, 5.0, 6.0)));  // boxes apart
+  EXPECT_TRUE(clearly_separated(c, tri(1.0, 0.2, 1.0, 1.0, 0.2, 1.0)));  // boxes overlap, x + y = 1 between
+  EXPECT_FALSE(clearly_separated(c, tri(0.4, 0.4, 1.0, 0.4, 0.4, 1.0))); // overlapping
+  // a shared edge is not "clearly" apart (no margin): the potential decides, and gives zero
+  EXPECT_FALSE(clearly_separated(c, tri(1.0, 0.0, 1.0, 1.0, 0.0, 1.0)));
+
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int separated = 0, not_separated_zero = 0;
+  for (int n = 0; n < 20000; ++n)
+    {
+      // two triangles of size about 1 within a 2 x 2 square: every kind of configuration
+      const TriangleCorners a = random_triangle(rng, 0.0, 0.0, 1.0);
+      const TriangleCorners b = random_triangle(rng, 2.0 * u(rng) - 1.0, 2.0 * u(rng) - 1.0, 1.0);
+      const ContactResult   r = potential_contact(a, b, p_n, thickness);
+      const bool            apart = clearly_separated(a, b);
+      EXPECT_EQ(apart, clearly_separated(b, a));
+      if (apart)
+        {
+          ++separated;
+          expect_exactly_zero(r);
+        }
+      else if (r.energy == 0.0)
+        ++not_separated_zero;
+    }
+  // both kinds occur; two triangles apart have a separating axis among the box axes and
+  // the edge normals, so a zero pair that the test misses is within 1e-8 of touching
+  EXPECT_GT(separated, 5000);
+  EXPECT_LE(not_separated_zero, 10);
+  for (int n = 0; n < 2000; ++n)
+    {
+      TriangleCorners a, b;
+      random_overlapping_pair(rng, a, b);
+      EXPECT_FALSE(clearly_separated(a, b));
     }
 }
 

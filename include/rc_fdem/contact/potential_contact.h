@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+
 #include <cmath>
 
 /**
@@ -301,16 +303,23 @@ namespace rc_fdem::contact
   } // namespace potential_contact_detail
 
   /**
-   * True if a line through an edge of either triangle has the other triangle wholly
-   * beyond it, by more than 1e-8 of that edge's length (0.25 nm on a 25 mm edge). Then
-   * potential_contact() is exactly zero: its clipping errs by round-off, orders of
-   * magnitude below the margin, so every clipped polygon and edge segment comes out
-   * empty. A cheap test for the candidates of a fragmented zone, most of which are
-   * neighbours across open cracks whose boxes overlap though they do not.
+   * True if a separating axis is found: the boxes of the two triangles do not overlap
+   * (or only touch), or a line through an edge of either triangle has the other
+   * triangle wholly beyond it, by more than 1e-8 of that edge's length (0.25 nm on a
+   * 25 mm edge). Then potential_contact() is exactly zero: its clipping errs by
+   * round-off, orders of magnitude below the margin, so every clipped polygon and edge
+   * segment comes out empty. The boxes settle most pairs of a detection; the edges the
+   * candidates of a fragmented zone, most of which are neighbours across open cracks
+   * whose boxes overlap though the triangles do not.
    */
   inline bool
   clearly_separated(const TriangleCorners &c, const TriangleCorners &t) noexcept
   {
+    if (std::max({c.x[0], c.x[1], c.x[2]}) <= std::min({t.x[0], t.x[1], t.x[2]}) ||
+        std::max({t.x[0], t.x[1], t.x[2]}) <= std::min({c.x[0], c.x[1], c.x[2]}) ||
+        std::max({c.y[0], c.y[1], c.y[2]}) <= std::min({t.y[0], t.y[1], t.y[2]}) ||
+        std::max({t.y[0], t.y[1], t.y[2]}) <= std::min({c.y[0], c.y[1], c.y[2]}))
+      return true;
     const auto beyond_an_edge_of = [](const TriangleCorners &p, const TriangleCorners &q) {
       for (int i = 0; i < 3; ++i)
         {
