@@ -143,22 +143,25 @@ def plot(points, file):
     except ImportError:
         print("accuracy_cost.py: no matplotlib, no figure")
         return False
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    for knob, pts in points.items():
-        if not pts:
-            continue
-        xs = [p[1] for p in pts]
-        ys = [max(1e-4, 100 * p[2]) for p in pts]
-        ax.plot(xs, ys, "o-" if knob != "effects" else "s", label=knob)
-        for label, x, y in zip([p[0] for p in pts], xs, ys):
-            ax.annotate(label, (x, y), fontsize=7, xytext=(3, 3), textcoords="offset points")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("wall time of the run, s (1 thread)")
-    ax.set_ylabel("largest change of deflection, impact force, reaction, %")
-    ax.set_title("SS2a first impact to 9 ms: change against the reference, and its cost")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend()
+    # one panel per measured quantity: the support reaction scatters far more than the rest
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.6), sharey=True)
+    for q, ax in enumerate(axes):
+        for knob, pts in points.items():
+            if not pts:
+                continue
+            xs = [p[1] for p in pts]
+            ys = [max(0.05, 100 * p[3][q]) for p in pts]
+            ax.plot(xs, ys, "o-" if knob != "effects" else "s", label=knob)
+            for label, x, y in zip([p[0] for p in pts], xs, ys):
+                ax.annotate(label, (x, y), fontsize=6.5, xytext=(3, 3), textcoords="offset points")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("wall time of the run, s (1 thread)")
+        ax.set_title(RESULTS[q][0], fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].set_ylabel("change against the knob's reference, % (0.05: none)")
+    axes[0].legend()
+    fig.suptitle("SS2a first impact to 9 ms: what each knob changes, and what the run cost")
     fig.tight_layout()
     fig.savefig(file, dpi=110)
     return True
