@@ -9,8 +9,13 @@ Knobs:
   effects   each effect off on the 25 mm mesh (rate effect, aggregate interlock, contact
             friction, viscous damping, the bars' dowel action); reference: all on. For an
             effect the "change" is what the effect contributes, not an error.
+  damping   the viscous term on the 25 mm mesh: 'Element damping ratio' 0.5 / 2, or one
+            viscosity 1.25e5 / 5e5 / 2e6 Pa s for every triangle; reference: the shipped
+            ratio 1 (critical damping of each triangle's highest mode)
+  mesh_eta  the mesh knob with one viscosity, 5e5 Pa s, on every mesh (the scenes' damping up
+            to session 12); reference 12.5 mm
 
-  accuracy_cost.py [--knobs mesh,dt,effects] [--jobs 1] [--end-time 0.009]
+  accuracy_cost.py [--knobs mesh,dt,effects,damping,mesh_eta] [--jobs 1] [--end-time 0.009]
                    [--rc-fdem build/rc_fdem] [--work DIR] [--doc doc/accuracy_cost.md]
   accuracy_cost.py --report-only ...    (reads the runs found, runs nothing)
 
@@ -42,6 +47,8 @@ BEGIN = "<!-- accuracy_cost.py: measured part, begin -->"
 END = "<!-- accuracy_cost.py: measured part, end -->"
 
 BARS = ("bottom", "top", "stirrups")
+
+
 # knob -> [(label, element size m, variant entries)], the reference first
 KNOBS = {
     "mesh": [("h = 12.5 mm", 0.0125, {}), ("h = 17.5 mm", 0.0175, {}), ("h = 25 mm", 0.025, {}),
@@ -54,9 +61,20 @@ KNOBS = {
                 ("no rate effect", 0.025, {"Material concrete": {"Strain rate effect": "false"}}),
                 ("no aggregate interlock", 0.025, {"Material concrete": {"Aggregate interlock": "false"}}),
                 ("no contact friction", 0.025, {"Contact": {"Friction coefficient": "0"}}),
-                ("no viscous damping", 0.025, {"Material concrete": {"Viscous damping": "0"}}),
+                ("no viscous damping", 0.025, {"Material concrete": {"Element damping ratio": "0"}}),
                 # a curvature length of 1 m makes the dowel stiffness 34.9 E_s I / L_c^3 negligible
                 ("no dowel action", 0.025, {f"Bar {b}": {"Curvature length": "1"} for b in ("bottom", "top")})],
+    # the viscous term: each triangle's viscosity from the damping ratio of its highest
+    # mode ('Element damping ratio', shipped 1), or one viscosity for all ('Viscous
+    # damping', the scenes' 5e5 Pa s up to session 12), on the 25 mm mesh
+    "damping": [("ratio 1", 0.025, {})] + [
+        (f"ratio {r}", 0.025, {"Material concrete": {"Element damping ratio": r}}) for r in ("0.5", "2")] + [
+        (f"eta = {eta} Pa s", 0.025, {"Material concrete": {"Element damping ratio": "0", "Viscous damping": eta}})
+        for eta in ("1.25e5", "5e5", "2e6")],
+    # the mesh knob at one viscosity for every mesh (5e5 Pa s); reference 12.5 mm
+    "mesh_eta": [(f"h = {1e3 * h:g} mm, eta = 5e5 Pa s", h,
+                  {"Material concrete": {"Element damping ratio": "0", "Viscous damping": "5e5"}})
+                 for h in (0.0125, 0.0175, 0.025, 0.035, 0.05)],
 }
 
 # result, key of mesh_study.figures(), unit
@@ -151,7 +169,7 @@ def plot(points, file):
                 continue
             xs = [p[1] for p in pts]
             ys = [max(0.05, 100 * p[3][q]) for p in pts]
-            ax.plot(xs, ys, "o-" if knob != "effects" else "s", label=knob)
+            ax.plot(xs, ys, "o-" if knob not in ("effects", "damping") else "s", label=knob)
             for label, x, y in zip([p[0] for p in pts], xs, ys):
                 ax.annotate(label, (x, y), fontsize=6.5, xytext=(3, 3), textcoords="offset points")
         ax.set_xscale("log")
@@ -178,7 +196,7 @@ def write_doc(doc, measured):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--knobs", default="mesh,dt,effects")
+    p.add_argument("--knobs", default="mesh,dt,effects,damping,mesh_eta")
     p.add_argument("--jobs", type=int, default=1)
     p.add_argument("--end-time", type=float, default=0.009)
     p.add_argument("--rc-fdem", default=os.path.join(ROOT, "build", "rc_fdem"))

@@ -1,6 +1,7 @@
 #include <rc_fdem/app/effects_report.h>
 #include <rc_fdem/contact/contact_pass.h>
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <string>
@@ -63,9 +64,29 @@ namespace rc_fdem::app
                       m.poisson_ratio, m.density,
                       b.mass > 0.0 ? format(", mass %g kg", b.mass).c_str() : "");
       }
-    for (const auto &m : scene.materials)
-      if (m.viscous_damping > 0.0)
-        out += format("    viscous damping: %s %g Pa s\n", m.name.c_str(), m.viscous_damping);
+    for (unsigned int i = 0; i < scene.materials.size(); ++i)
+      {
+        const auto &m = scene.materials[i];
+        if (m.viscous_damping > 0.0)
+          out += format("    viscous damping: %s %g Pa s\n", m.name.c_str(), m.viscous_damping);
+        if (!(m.element_damping_ratio > 0.0))
+          continue;
+        // the viscosities the ratio gave this material's triangles
+        double       lowest = 0.0, highest = 0.0, sum = 0.0;
+        unsigned int count  = 0;
+        for (unsigned int e = 0; e < model.triangles.n_triangles; ++e)
+          {
+            if (scene.bodies[model.mesh.triangle_body[e]].material != i)
+              continue;
+            const double eta = model.triangles.viscosity[e];
+            lowest = count == 0 ? eta : std::min(lowest, eta);
+            highest = std::max(highest, eta), sum += eta, ++count;
+          }
+        if (count > 0)
+          out += format("    viscous damping: %s, %g of critical in each triangle's highest mode "
+                        "(eta %.3g to %.3g Pa s, mean %.3g)\n",
+                        m.name.c_str(), m.element_damping_ratio, lowest, highest, sum / count);
+      }
     if (scene.gravity)
       out += format("    gravity: (%g, %g) m/s^2\n", scene.gravity_x, scene.gravity_y);
     for (unsigned int i = 0; i < scene.materials.size(); ++i)

@@ -2,6 +2,7 @@
 #include <rc_fdem/app/build_contact.h>
 #include <rc_fdem/app/build_reinforcement.h>
 #include <rc_fdem/app/model.h>
+#include <rc_fdem/bulk/element_damping.h>
 #include <rc_fdem/joints/aggregate_interlock_pass.h>
 #include <rc_fdem/base/input_error.h>
 
@@ -60,13 +61,22 @@ namespace rc_fdem::app
           const auto &m  = scene.materials[scene.bodies[mesh.triangle_body[e]].material];
           t.lambda[e]    = m.lame_lambda(scene.plane);
           t.mu[e]        = m.shear_modulus();
-          t.viscosity[e] = m.viscous_damping;
-          if (m.viscous_damping > 0.0)
-            model.damping = true;
           const auto  &body    = scene.bodies[mesh.triangle_body[e]];
           const double density = body.mass > 0.0 ?
                                    body.mass / (body_area[mesh.triangle_body[e]] * scene.thickness) :
                                    m.density;
+          t.viscosity[e] = m.viscous_damping;
+          if (m.element_damping_ratio > 0.0)
+            {
+              const double grad[3][2] = {{-t.inv_a[e] - t.inv_c[e], -t.inv_b[e] - t.inv_d[e]},
+                                         {t.inv_a[e], t.inv_b[e]},
+                                         {t.inv_c[e], t.inv_d[e]}};
+              const auto mode = bulk::triangle_highest_mode(grad, t.lambda[e], t.mu[e], t.volume[e],
+                                                            density * t.volume[e] / 3.0);
+              t.viscosity[e] = bulk::viscosity_for_damping_ratio(mode, m.element_damping_ratio);
+            }
+          if (m.damped())
+            model.damping = true;
           for (const unsigned int i : {i0, i1, i2})
             {
               model.state.mass[i]           = density * t.volume[e] / 3.0;

@@ -23,7 +23,16 @@ namespace rc_fdem::material
     prm.declare_entry("Viscous damping", "0", Double(0.0),
                       "Viscous damping coefficient mu_bar of paper eq. (1), Cauchy stress "
                       "mu_bar * D with D the rate of deformation [Pa s]. 0 switches the "
-                      "viscous term off (the kernel without it is used).");
+                      "viscous term off (the kernel without it is used). One value for "
+                      "every triangle of the material; see also Element damping ratio.");
+    prm.declare_entry("Element damping ratio", "0", Double(0.0, 10.0),
+                      "Instead of Viscous damping: the damping ratio (fraction of critical) "
+                      "of each triangle's highest free mode, from which each triangle gets "
+                      "its own viscosity eta = ratio / (the mode's damping ratio per unit "
+                      "eta), about ratio x 2 h sqrt(E rho) for a triangle of size h. The "
+                      "mesh-scale modes are then damped alike on every mesh, and the "
+                      "structure's low modes less and less as the mesh is refined "
+                      "(doc/theory/time_integration.md). 0: off.");
     prm.declare_entry("Joint normal penalty", "0", Double(0.0),
                       "Normal penalty p_n of the joints between triangles [Pa]; the joint "
                       "stiffness per unit area is p_n / h, h the element size across the "
@@ -42,12 +51,17 @@ namespace rc_fdem::material
     young_modulus   = prm.get_double("Young's modulus");
     poisson_ratio   = prm.get_double("Poisson's ratio");
     viscous_damping = prm.get_double("Viscous damping");
+    element_damping_ratio    = prm.get_double("Element damping ratio");
     joint_normal_penalty     = prm.get_double("Joint normal penalty");
     joint_tangential_penalty = prm.get_double("Joint tangential penalty");
     if (density <= 0.0)
       throw InputError(file, section + "/Density", "must be positive");
     if (young_modulus <= 0.0)
       throw InputError(file, section + "/Young's modulus", "must be positive");
+    if (viscous_damping > 0.0 && element_damping_ratio > 0.0)
+      throw InputError(file, section + "/Element damping ratio",
+                       "cannot be combined with Viscous damping (both are set): give one of "
+                       "the two");
     if (joint_normal_penalty == 0.0)
       joint_normal_penalty = 10.0 * young_modulus;
     if (joint_tangential_penalty == 0.0)

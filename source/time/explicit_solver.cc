@@ -93,11 +93,12 @@ namespace rc_fdem
     // Passes run beside the joint blocks, on the thread that takes them, where there
     // are joint blocks to share the time with; otherwise before the region, where they
     // may use the threads themselves.
-    const bool with_joint_blocks = n_joint_blocks > 0 || !n_fracture_blocks.empty();
+    passes_beside_joint_blocks = n_joint_blocks > 0 || !n_fracture_blocks.empty();
     for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
       {
         pass_cost.push_back(costs.add(parts.force_passes[p]->effect_name()));
-        (with_joint_blocks ? passes_beside : passes_before).push_back(p);
+        if (parts.force_passes[p]->follows_fracture())
+          passes_following_fracture.push_back(p);
       }
     if (threads > 1)
       waiting_cost = costs.add("threads waiting (load imbalance)");
@@ -126,16 +127,17 @@ namespace rc_fdem
     const unsigned int n_groups = fracture_blocks.size();
     auto clock = Clock::now();
     // what the passes read of the fracture groups, before the joint pass writes them
-    for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
+    for (const unsigned int p : passes_following_fracture)
       {
         parts.force_passes[p]->follow_fracture(parts.state);
         clock = costs.charge_since(pass_cost[p], clock);
       }
-    for (const unsigned int p : passes_before)
-      {
-        parts.force_passes[p]->add_forces(parts.state, *parts.loads, current_time, dt, with_energy);
-        clock = costs.charge_since(pass_cost[p], clock);
-      }
+    if (!passes_beside_joint_blocks)
+      for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
+        {
+          parts.force_passes[p]->add_forces(parts.state, *parts.loads, current_time, dt, with_energy);
+          clock = costs.charge_since(pass_cost[p], clock);
+        }
     // the scene's velocities are v(0): the first kick is half a step
     step_input.kick_fraction = steps_done == 0 ? 0.5 : 1.0;
     const unsigned int n_effects = costs.names().size();
@@ -156,10 +158,10 @@ namespace rc_fdem
       // their order, while the others take joint blocks; the blocks are dynamic so
       // that this thread joins them when it is done. Every block writes its own slots
       // and result, summed in block order: the same bits whoever runs which block.
-      if (!passes_beside.empty())
+      if (passes_beside_joint_blocks && !parts.force_passes.empty())
         {
 #pragma omp single nowait
-          for (const unsigned int p : passes_beside)
+          for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
             {
               parts.force_passes[p]->add_forces(parts.state, *parts.loads, current_time, dt, with_energy);
               charge(pass_cost[p]);

@@ -78,6 +78,12 @@ namespace rc_fdem::contact
     void
     follow_fracture(const NodalState &state) override;
 
+    bool
+    follows_fracture() const override
+    {
+      return true;
+    }
+
     std::string
     effect_name() const override
     {

@@ -44,6 +44,12 @@ namespace rc_fdem::joints
     void
     follow_fracture(const NodalState &state) override;
 
+    bool
+    follows_fracture() const override
+    {
+      return true;
+    }
+
     std::string
     effect_name() const override
     {

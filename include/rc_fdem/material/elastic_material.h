@@ -24,6 +24,14 @@ namespace rc_fdem::material
     double      young_modulus   = 30.0e9;  // Pa
     double      poisson_ratio   = 0.2;     // -
     double      viscous_damping = 0.0;     // Pa s, mu_bar of eq. (1)
+    double      element_damping_ratio = 0.0; // -, of each triangle's highest mode (instead)
+
+    /** Whether the triangles of this material get a viscous term. */
+    bool
+    damped() const
+    {
+      return viscous_damping > 0.0 || element_damping_ratio > 0.0;
+    }
     double      joint_normal_penalty     = 0.0; // Pa, p_n (joint stiffness p_n / h)
     double      joint_tangential_penalty = 0.0; // Pa, p_t
 

@@ -168,9 +168,10 @@ namespace rc_fdem
     std::vector<unsigned int> fracture_cost, pass_cost;
     // seconds per thread and effect inside the parallel region (each thread's own share)
     std::vector<double> region_seconds;
-    // force passes run before the parallel region (a scene without joints) or beside
-    // the joint blocks
-    std::vector<unsigned int> passes_before, passes_beside;
+    // the force passes run beside the joint blocks, or before the parallel region in a
+    // scene without joints; the indices of those that follow the fracture groups
+    bool                      passes_beside_joint_blocks = false;
+    std::vector<unsigned int> passes_following_fracture;
 
     double        current_time = 0.0;
     unsigned long steps_done   = 0;

@@ -60,13 +60,21 @@ namespace rc_fdem
     /**
      * The part of a step that reads the fracture groups (joints broken in the last
      * step, damage), which the joint pass writes: called once per step before the
-     * step's parallel region, at x(n). add_forces() then runs beside the joint blocks,
-     * so it must read only the nodal state and the pass's own data. None by default.
+     * step's parallel region, at x(n), for the passes whose follows_fracture() is
+     * true. add_forces() then runs beside the joint blocks, so it must read only the
+     * nodal state and the pass's own data. None by default.
      */
     virtual void
     follow_fracture(const NodalState &state)
     {
       (void)state;
+    }
+
+    /** Whether follow_fracture() does anything (the solver calls only those that do). */
+    virtual bool
+    follows_fracture() const
+    {
+      return false;
     }
 
     /** The effect's name in the run's cost table (summary.json "effects"). */
