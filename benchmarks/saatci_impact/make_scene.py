@@ -84,7 +84,8 @@ def shipped_scenes():
     specimen_sections = ("subsection Material concrete", "subsection Bar stirrups")
     common = None
     for specimen_name in sorted(SPECIMENS):
-        scene = subprocess.run([sys.executable, os.path.abspath(__file__), specimen_name],
+        scene = subprocess.run([sys.executable, os.path.abspath(__file__), specimen_name,
+                                "--supports", args.supports],
                                check=True, capture_output=True, text=True).stdout
         blocks = scene.strip("\n").split("\n\n")
         header, rest = blocks[0], blocks[1:]

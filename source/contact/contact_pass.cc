@@ -51,6 +51,21 @@ namespace rc_fdem::contact
         bonded_neighbour[3 * j.triangle_b + j.edge_b] = j.triangle_a;
       }
     longest_edge = std::move(setup.longest_edge);
+    // the triangles around each mesh vertex (each triangle owns its corners' nodes)
+    const unsigned int n_vertices =
+      setup.node_vertex.empty() ? 0 : *std::max_element(setup.node_vertex.begin(), setup.node_vertex.end()) + 1;
+    vertex_star_offset.assign(n_vertices + 1, 0);
+    for (const unsigned int v : setup.node_vertex)
+      ++vertex_star_offset[v + 1];
+    for (unsigned int v = 0; v < n_vertices; ++v)
+      vertex_star_offset[v + 1] += vertex_star_offset[v];
+    vertex_star.resize(setup.node_vertex.size());
+    {
+      std::vector<unsigned int> fill(vertex_star_offset.begin(), vertex_star_offset.end() - 1);
+      for (unsigned int e = 0; e < n_triangles; ++e) // increasing triangles in every star
+        for (unsigned int k = 0; k < 3; ++k)
+          vertex_star[fill[setup.node_vertex[k * n_triangles + e]]++] = e;
+    }
     candidate_of_triangle.assign(n_triangles, none);
     std::vector<bool> is_candidate(n_triangles, false);
     for (const auto &f : setup.free_edges)
@@ -116,6 +131,20 @@ namespace rc_fdem::contact
           opened = true;
         }
     };
+    // A crack along a joint ends in the joint's two vertices, and every triangle around
+    // them touches it there: a fragment's corner can slip into such a triangle past that
+    // vertex though none of the triangle's own joints has broken. So the stars of both
+    // vertices join, not only the joint's two triangles; a pair first found deep in
+    // overlap would get its penalty energy from nothing (session 13: 963 J at once in
+    // SS2a's third impact, a corner 1.2 mm inside a triangle beside a crack's vertex).
+    auto admit_joint = [&](const mesh::DiscreteMesh::JointTopology &topo) {
+      for (const unsigned int k : {topo.edge_a, (topo.edge_a + 1) % 3})
+        {
+          const unsigned int v = setup.node_vertex[k * n_triangles + topo.triangle_a];
+          for (unsigned int i = vertex_star_offset[v]; i < vertex_star_offset[v + 1]; ++i)
+            admit(vertex_star[i]);
+        }
+    };
     if (!fracture_groups)
       return;
     for (unsigned int g = 0; g < fracture_groups->size(); ++g)
@@ -127,7 +156,7 @@ namespace rc_fdem::contact
             const auto &topo = setup.joints[broken[broken_seen[g]].mesh_joint];
             bonded_neighbour[3 * topo.triangle_a + topo.edge_a] = none;
             bonded_neighbour[3 * topo.triangle_b + topo.edge_b] = none;
-            admit(topo.triangle_a), admit(topo.triangle_b);
+            admit_joint(topo);
             need_detection = true; // the two faces are a new pair
           }
         // Triangles beside a softening joint join the search before they part: a crushed
@@ -137,8 +166,7 @@ namespace rc_fdem::contact
           for (unsigned int j = 0; j < group.joints.n_joints; ++j)
             if (group.points[2 * j].law.damage > 0.0 || group.points[2 * j + 1].law.damage > 0.0)
               {
-                const auto &topo = setup.joints[group.mesh_joint[j]];
-                admit(topo.triangle_a), admit(topo.triangle_b);
+                admit_joint(setup.joints[group.mesh_joint[j]]);
               }
       }
     if (!opened)

@@ -41,8 +41,8 @@ namespace rc_fdem::contact
    * touch, the potential contact force of each pair with a Coulomb friction spring,
    * the forces added to the nodal loads before the triangle pass.
    *
-   * Which triangles: those with a free edge, and both triangles of every joint that
-   * softens or has broken (taken from the fracture groups the solver attaches: broken joints every step,
+   * Which triangles: those with a free edge, and every triangle around the two vertices
+   * of every joint that softens or has broken (taken from the fracture groups the solver attaches: broken joints every step,
    * softening ones every damage_scan_interval steps). Which pairs: triangles
    * of different bodies, unless both are fixed supports; triangles of the same body
    * only if it fractures, and they are not joined by an intact joint and do not
@@ -171,6 +171,8 @@ namespace rc_fdem::contact
     std::vector<joints::ConcreteJointGroup> *fracture_groups = nullptr; // attached by the solver
     std::vector<unsigned int> broken_seen; // per fracture group: broken joints opened so far
     std::vector<double>       longest_edge; // per triangle, reference, m
+    // per mesh vertex v: the triangles around it, vertex_star[vertex_star_offset[v] ...]
+    std::vector<unsigned int> vertex_star_offset, vertex_star;
 
     NbsDetector                nbs;
     RedetectionTrigger         trigger;
