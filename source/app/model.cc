@@ -3,6 +3,7 @@
 #include <rc_fdem/app/build_reinforcement.h>
 #include <rc_fdem/app/model.h>
 #include <rc_fdem/bulk/element_damping.h>
+#include <rc_fdem/bulk/shape_gradients.h>
 #include <rc_fdem/joints/aggregate_interlock_pass.h>
 #include <rc_fdem/base/input_error.h>
 
@@ -68,9 +69,8 @@ namespace rc_fdem::app
           t.viscosity[e] = m.viscous_damping;
           if (m.element_damping_ratio > 0.0)
             {
-              const double grad[3][2] = {{-t.inv_a[e] - t.inv_c[e], -t.inv_b[e] - t.inv_d[e]},
-                                         {t.inv_a[e], t.inv_b[e]},
-                                         {t.inv_c[e], t.inv_d[e]}};
+              double grad[3][2];
+              bulk::shape_gradients(t, e, grad);
               const auto mode = bulk::triangle_highest_mode(grad, t.lambda[e], t.mu[e], t.volume[e],
                                                             density * t.volume[e] / 3.0);
               t.viscosity[e] = bulk::viscosity_for_damping_ratio(mode, m.element_damping_ratio);

@@ -1,4 +1,5 @@
 #include <rc_fdem/bulk/element_damping.h>
+#include <rc_fdem/bulk/shape_gradients.h>
 
 #include <deal.II/base/symmetric_tensor.h>
 
@@ -10,15 +11,8 @@ namespace rc_fdem::bulk
   triangle_highest_mode(const double (&grad)[3][2], const double lambda, const double mu,
                         const double volume, const double node_mass)
   {
-    // strains (xx, yy, engineering xy) per nodal displacement: B, 3 x 6
-    double B[3][6] = {};
-    for (unsigned int a = 0; a < 3; ++a)
-      {
-        B[0][2 * a]     = grad[a][0];
-        B[1][2 * a + 1] = grad[a][1];
-        B[2][2 * a]     = grad[a][1];
-        B[2][2 * a + 1] = grad[a][0];
-      }
+    double B[3][6];
+    strain_displacement(grad, B);
     // elastic D = L L^T (Cholesky of [[l + 2m, l, 0], [l, l + 2m, 0], [0, 0, m]])
     const double l11 = std::sqrt(lambda + 2.0 * mu), l21 = lambda / l11;
     const double l22 = std::sqrt(lambda + 2.0 * mu - l21 * l21), l33 = std::sqrt(mu);

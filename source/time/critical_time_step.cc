@@ -1,4 +1,5 @@
 #include <rc_fdem/time/critical_time_step.h>
+#include <rc_fdem/bulk/shape_gradients.h>
 
 #include <algorithm>
 #include <array>
@@ -22,17 +23,11 @@ namespace rc_fdem
 
     // V0 B^T D B of a triangle for D = [[d11, d12, 0], [d12, d11, 0], [0, 0, d33]] (Voigt xx, yy, xy)
     void
-    add_triangle_matrix(const double g[3][2], const double d11, const double d12, const double d33,
+    add_triangle_matrix(const double (&g)[3][2], const double d11, const double d12, const double d33,
                         const double volume, double (&out)[max_dofs][max_dofs])
     {
-      double B[3][6] = {};
-      for (unsigned int a = 0; a < 3; ++a)
-        {
-          B[0][2 * a]     = g[a][0];
-          B[1][2 * a + 1] = g[a][1];
-          B[2][2 * a]     = g[a][1];
-          B[2][2 * a + 1] = g[a][0];
-        }
+      double B[3][6];
+      bulk::strain_displacement(g, B);
       const double D[3][3] = {{d11, d12, 0.0}, {d12, d11, 0.0}, {0.0, 0.0, d33}};
       for (unsigned int i = 0; i < 6; ++i)
         for (unsigned int j = 0; j < 6; ++j)
@@ -50,8 +45,8 @@ namespace rc_fdem
     {
       ElementMatrices m;
       m.n_dofs             = 6;
-      const double a       = t.inv_a[e], b = t.inv_b[e], c = t.inv_c[e], d = t.inv_d[e];
-      const double g[3][2] = {{-a - c, -b - d}, {a, b}, {c, d}};
+      double g[3][2];
+      bulk::shape_gradients(t, e, g);
       add_triangle_matrix(g, t.lambda[e] + 2.0 * t.mu[e], t.lambda[e], t.mu[e], t.volume[e], m.K);
       // the viscous Cauchy stress is eta D (cst_kinematics.h): xy entry eta / 2 on engineering shear
       const double eta = t.viscosity[e];

@@ -7,6 +7,7 @@
 
 #include <rc_fdem/base/input_error.h>
 #include <rc_fdem/bulk/element_damping.h>
+#include <rc_fdem/bulk/shape_gradients.h>
 
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/lapack_full_matrix.h>
@@ -136,9 +137,8 @@ TEST(ElementDamping, SceneGivesEachTriangleItsViscosity)
   for (unsigned int e = 0; e < m.triangles.n_triangles; ++e)
     {
       const auto  &t = m.triangles;
-      const double grad[3][2] = {{-t.inv_a[e] - t.inv_c[e], -t.inv_b[e] - t.inv_d[e]},
-                                 {t.inv_a[e], t.inv_b[e]},
-                                 {t.inv_c[e], t.inv_d[e]}};
+      double grad[3][2];
+      bulk::shape_gradients(t, e, grad);
       const auto mode = bulk::triangle_highest_mode(grad, t.lambda[e], t.mu[e], t.volume[e],
                                                     m.state.mass[m.mesh.node(e, 0)]);
       EXPECT_NEAR(t.viscosity[e] * mode.ratio_per_viscosity, 0.5, 1e-12) << "triangle " << e;
