@@ -344,12 +344,20 @@ rc_app_refused(sequence.negative_speed sequence 1 impact_negative_speed.prm ""
                [[entry 'Impact 2/Speed': -8 m/s is not positive: give the downward speed as a positive number]])
 rc_app_refused(sequence.zero_gap sequence 1 impact_zero_gap.prm ""
                [[entry 'Impact 2/Starting gap': 0 m is not positive: the drop-weight starts above the plate]])
+rc_app_refused(sequence.kinetic_with_coefficient sequence 1 impact_kinetic_with_coefficient.prm ""
+               [[entry 'Impact 2/Settling damping': 200 1/s is a coefficient of the viscous settling; 'Settling method = kinetic' takes none]])
 rc_app_refused(sequence.implausible_mass sequence 1 implausible_impact_mass.prm ""
                [[entry 'Impact 2/Drop-weight mass': 211000 kg is outside the plausible range 0\.001 to 100000 kg \(or 0\): did you mean 211 kg \(g given as kg\)\?]])
 rc_app_refused(sequence.no_end sequence 1 impact_no_end.prm ""
                [[entry 'Impact 2': the stage has no end: give 'Maximum duration', or the rest criterion]])
 rc_app_refused(sequence.without_drop_weight sequence 1 impact_without_drop_weight.prm ""
                [[entry 'Bodies': a scene with 'Impact <k>' subsections needs a body with the role drop-weight]])
+# The end of a stage (the rest criterion, the settling's kinetic damping) does not depend on
+# what is written: history rows at 1e-4 s and at 3.3e-5 s give the same VTU and breaks.csv.
+rc_app_test(sequence.output_invariance sequence check_output_invariance.cmake
+            -DSCENE_DIR=${RC_APP_SCENES}/impact_sequence -DSCENE_FILE=kinetic_settling.prm
+            "-DHISTORY_INTERVALS=1e-4|3.3e-5")
+set_tests_properties(app.sequence.output_invariance PROPERTIES LABELS "sequence;determinism")
 # The three-impact scene against its references (history.csv, the summary with its
 # per-stage keys); what the stages must show is tests/unit/impact_sequence_test.cc.
 rc_app_test(sequence.three_impacts sequence run_regression.cmake

@@ -138,10 +138,12 @@ namespace rc_fdem::app
         out += format("    impact sequence: %zu impacts (doc/impact_sequences.md):", scene.impacts.stages.size());
         for (const auto &k : scene.impacts.stages)
           out += format(" %g kg at %g m/s%s", k.mass, k.speed, &k == &scene.impacts.stages.back() ? "" : ",");
-        out += format("; each ends %s; settling damping %g 1/s\n",
-                      scene.impacts.stages[0].ends_at_rest() ? "at rest or at its maximum duration" :
-                                                               "at its maximum duration",
-                      scene.impacts.stages[0].settling_damping);
+        const ImpactStageInput &first = scene.impacts.stages[0];
+        out += format("; each ends %s; %s\n",
+                      first.ends_at_rest() ? "at rest or at its maximum duration" : "at its maximum duration",
+                      first.settling_method == SettlingMethod::kinetic ?
+                        "settling by kinetic damping (velocities zeroed at each kinetic-energy peak)" :
+                        format("settling damping %g 1/s", first.settling_damping).c_str());
       }
     for (const auto &line : scene.implausible_values_allowed)
       out += "    allowed outside its plausible range ('Model/Allow implausible values'): " + line + "\n";

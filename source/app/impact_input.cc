@@ -47,7 +47,14 @@ namespace rc_fdem::app
                         "Mass-proportional damping alpha [1/s] (force -alpha m v on every "
                         "node) from the lifting of the drop-weight to the end of the stage: "
                         "dynamic relaxation to the residual state; its work is the ledger "
-                        "term 'settling'. 0: none.");
+                        "term 'settling'. 0: none. For 'Settling method = viscous'.");
+      prm.declare_entry("Settling method", "viscous", Patterns::Selection("viscous|kinetic"),
+                        "How the beam is brought to rest once the drop-weight is lifted away. "
+                        "viscous: the mass-proportional 'Settling damping'. kinetic: kinetic "
+                        "damping (dynamic relaxation without a coefficient): the motion is "
+                        "free, and at each peak of the model's kinetic energy every free "
+                        "node's velocity is set to zero; its work is the ledger term "
+                        "'settling'. Leave 'Settling damping' at 0 with it.");
     }
   } // namespace
 
@@ -122,7 +129,14 @@ namespace rc_fdem::app
         s.rest_midspan_velocity = prm.get_double("Rest midspan velocity");
         s.rest_time             = prm.get_double("Rest time");
         s.settling_damping      = prm.get_double("Settling damping");
+        s.settling_method       = prm.get("Settling method") == "kinetic" ? SettlingMethod::kinetic :
+                                                                            SettlingMethod::viscous;
         prm.leave_subsection();
+        if (s.settling_method == SettlingMethod::kinetic && s.settling_damping > 0.0)
+          throw InputError(file, section + "/Settling damping",
+                           number(s.settling_damping) + " 1/s is a coefficient of the viscous "
+                           "settling; 'Settling method = kinetic' takes none: leave it at 0, or "
+                           "choose 'Settling method = viscous'");
         if (s.mass <= 0.0)
           throw InputError(file, section + "/Drop-weight mass",
                            "missing: every impact needs the mass of its drop-weight (> 0 kg)");

@@ -151,6 +151,16 @@ namespace rc_fdem::app
     return nodes.empty() ? 0.0 : v / nodes.size();
   }
 
+  double
+  ImpactSequence::kinetic_energy() const
+  {
+    const NodalState &s      = model.state;
+    double            energy = 0.0;
+    for (unsigned int i = 0; i < s.n_nodes(); ++i)
+      energy += 0.5 * s.mass[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
+    return energy;
+  }
+
   // What the ledger counts of the whole model's stored energy and of the weight's
   // kinetic energy and gravity work; moving the weight changes it by the handling work.
   double
@@ -213,7 +223,10 @@ namespace rc_fdem::app
     open.weight_lifted_at = solver.time();
     lifted_in             = stage + 1;
     phase                 = Phase::settling;
-    settling.set_coefficient(input.stages[stage].settling_damping);
+    if (const ImpactStageInput &in = input.stages[stage]; in.settling_method == SettlingMethod::kinetic)
+      settling.switch_on_kinetic();
+    else
+      settling.switch_on_viscous(in.settling_damping);
   }
 
   void
@@ -235,8 +248,9 @@ namespace rc_fdem::app
   {
     if (phase == Phase::impact) // still on the plate: lifted now
       lift_weight(solver);
+    settling.book_pending_work(model.state, dt); // the stage's settling work, all of it
     open = open_stage_ending_now(solver, reason, wall_time);
-    settling.set_coefficient(0.0);
+    settling.switch_off();
     finished.push_back(open);
     just_ended = true;
   }
@@ -277,7 +291,7 @@ namespace rc_fdem::app
   }
 
   bool
-  ImpactSequence::after_step(const ExplicitSolver &solver, const energy::EnergyLedger *ledger,
+  ImpactSequence::after_step(const ExplicitSolver &solver,
                              const double wall_time)
   {
     just_ended     = false;
@@ -310,6 +324,8 @@ namespace rc_fdem::app
     open.peak_impact_force = std::max(open.peak_impact_force, impact_force);
 
     const ImpactStageInput &in = input.stages[stage];
+    if (phase == Phase::settling)
+      settling.reset_at_kinetic_peak(model.state, dt); // kinetic damping; nothing for the viscous form
     if (phase == Phase::impact)
       {
         struck = struck || impact_force > 0.0;
@@ -320,10 +336,13 @@ namespace rc_fdem::app
         if (struck && impact_force == 0.0 && momentum > 0.0)
           lift_weight(solver);
       }
-    else if (ledger && in.ends_at_rest())
+    else if (in.ends_at_rest())
       {
-        const bool calm = ledger->kinetic < in.rest_kinetic_energy &&
-                          std::abs(midspan_velocity()) < in.rest_midspan_velocity;
+        // tested at every step, not on history rows only: the output must not move the
+        // end of a stage (and so the state the next impact meets); the kinetic energy
+        // (of v(n + 1/2), a pass over the nodes) only once the midspan is slow
+        const bool calm = std::abs(midspan_velocity()) < in.rest_midspan_velocity &&
+                          kinetic_energy() < in.rest_kinetic_energy;
         if (!calm)
           rest_since = -1.0;
         else if (rest_since < 0.0)

@@ -353,7 +353,7 @@ namespace rc_fdem::app
             if (sequence)
               {
                 const bool all_done =
-                  sequence->after_step(solver, history_step ? &run.ledger : nullptr, run.wall_seconds());
+                  sequence->after_step(solver, run.wall_seconds());
                 if (const unsigned int k = sequence->weight_lifted_in(); k > 0)
                   run.log.print("  impact " + std::to_string(k) + ": weight lifted away at t = " +
                                 seconds_text(solver.time()) + ", step " + std::to_string(solver.n_steps()));

@@ -9,24 +9,28 @@ namespace rc_fdem::loading
   {}
 
   void
-  SettlingDamping::set_coefficient(const double a)
+  SettlingDamping::switch_on_viscous(const double a)
   {
-    alpha = a;
+    alpha = a, kinetic = false;
+  }
+
+  void
+  SettlingDamping::switch_on_kinetic()
+  {
+    alpha = 0.0, kinetic = true, last_kinetic_energy = 0.0;
+  }
+
+  void
+  SettlingDamping::switch_off()
+  {
+    alpha = 0.0, kinetic = false;
   }
 
   void
   SettlingDamping::add_forces(const NodalState &state, NodalLoads &loads, double, const double dt, bool)
   {
     const unsigned int n = state.n_nodes();
-    if (pending)
-      {
-        // the last step's forces moved through v(n - 1/2) dt: the velocities now
-        double work = 0.0;
-        for (unsigned int i = 0; i < n; ++i)
-          work += last_fx[i] * state.vx[i] + last_fy[i] * state.vy[i];
-        removed -= dt * work;
-        pending = false;
-      }
+    book_pending_work(state, dt);
     if (alpha <= 0.0)
       return;
     for (unsigned int i = 0; i < n; ++i)
@@ -42,10 +46,59 @@ namespace rc_fdem::loading
   }
 
   void
+  SettlingDamping::book_pending_work(const NodalState &state, const double dt)
+  {
+    if (!pending)
+      return;
+    // the last step's forces moved through v(n - 1/2) dt: the velocities now
+    double work = 0.0;
+    for (unsigned int i = 0; i < state.n_nodes(); ++i)
+      work += last_fx[i] * state.vx[i] + last_fy[i] * state.vy[i];
+    removed -= dt * work;
+    pending = false;
+  }
+
+  bool
+  SettlingDamping::reset_at_kinetic_peak(NodalState &state, const double dt)
+  {
+    if (!kinetic)
+      return false;
+    // the kinetic energy of v(n + 1/2) on the free directions (inverse mass 0: fixed,
+    // prescribed or lifted away), summed in node order
+    const unsigned int n      = state.n_nodes();
+    double             energy = 0.0;
+    for (unsigned int i = 0; i < n; ++i)
+      energy += 0.5 * state.mass[i] *
+                ((state.inverse_mass_x[i] > 0.0 ? state.vx[i] * state.vx[i] : 0.0) +
+                 (state.inverse_mass_y[i] > 0.0 ? state.vy[i] * state.vy[i] : 0.0));
+    const bool past_peak = energy < last_kinetic_energy;
+    last_kinetic_energy  = past_peak ? 0.0 : energy;
+    if (!past_peak)
+      return false;
+    // at rest where v(n + 1/2) is taken, half a drift back: x(n + 1) - v dt / 2. Left at
+    // x(n + 1), a reset can pump energy into a mode near its turning point (the leapfrog's
+    // invariant ends as the potential at x(n + 1)); from the midpoint it always falls,
+    // by (1 - (omega dt / 2)^2) of the mode's kinetic energy.
+    const double half_dt = 0.5 * dt;
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        if (state.inverse_mass_x[i] > 0.0)
+          state.x[i] -= half_dt * state.vx[i], state.vx[i] = 0.0;
+        if (state.inverse_mass_y[i] > 0.0)
+          state.y[i] -= half_dt * state.vy[i], state.vy[i] = 0.0;
+      }
+    removed += energy;
+    ++resets;
+    return true;
+  }
+
+  void
   SettlingDamping::save(checkpoint::CheckpointWriter &file, const std::string &prefix) const
   {
     checkpoint::Scope out(file, prefix);
     out.write("alpha", alpha);
+    out.write("kinetic", std::vector<unsigned int>{kinetic, resets});
+    out.write("last_kinetic_energy", last_kinetic_energy);
     out.write("pending", static_cast<unsigned int>(pending));
     out.write("last_fx", last_fx);
     out.write("last_fy", last_fy);
@@ -57,6 +110,10 @@ namespace rc_fdem::loading
   {
     const checkpoint::Scope in(file, prefix);
     alpha   = in.read_value<double>("alpha");
+    std::vector<unsigned int> k;
+    in.read_sized("kinetic", k, 2);
+    kinetic             = k[0] != 0, resets = k[1];
+    last_kinetic_energy = in.read_value<double>("last_kinetic_energy");
     pending = in.read_value<unsigned int>("pending") != 0;
     in.read_sized("last_fx", last_fx, last_fx.size());
     in.read_sized("last_fy", last_fy, last_fy.size());

@@ -2,9 +2,11 @@
 # at different intervals must give the same trajectory, bit for bit.
 #
 #   cmake -DRC_FDEM=<program> -DSCENE_DIR=<folder with scene.prm> -DWORK_DIR=<scratch>
-#         -DHISTORY_INTERVALS=<a|b|...> -P check_output_invariance.cmake
+#         -DHISTORY_INTERVALS=<a|b|...> [-DSCENE_FILE=<name, default scene.prm>]
+#         -P check_output_invariance.cmake
 #
-# Runs SCENE_DIR/scene.prm (it writes to 'Output/Directory = out') once per history
+# Runs SCENE_DIR/SCENE_FILE (it writes to 'Output/Directory = out'; the other .prm files of
+# SCENE_DIR are copied beside it, for its 'include' lines) once per history
 # interval, with 'Output/History interval' replaced, on one thread each, and asserts
 # against the first run that every VTU series (triangles, joints, bars) and breaks.csv
 # are byte-identical (the date line of deal.II's VTU header blanked). History rows
@@ -16,11 +18,16 @@ include(${CMAKE_CURRENT_LIST_DIR}/test_helpers.cmake)
 rc_require(RC_FDEM SCENE_DIR WORK_DIR HISTORY_INTERVALS)
 string(REPLACE "|" ";" intervals "${HISTORY_INTERVALS}")
 
-rc_fresh_dir("${WORK_DIR}")
-file(READ "${SCENE_DIR}/scene.prm" scene_text)
-if(NOT scene_text MATCHES "set History interval *= *[^\n]*")
-  message(FATAL_ERROR "${SCENE_DIR}/scene.prm has no 'set History interval' line to vary")
+if(NOT DEFINED SCENE_FILE)
+  set(SCENE_FILE scene.prm)
 endif()
+
+rc_fresh_dir("${WORK_DIR}")
+file(READ "${SCENE_DIR}/${SCENE_FILE}" scene_text)
+if(NOT scene_text MATCHES "set History interval *= *[^\n]*")
+  message(FATAL_ERROR "${SCENE_DIR}/${SCENE_FILE} has no 'set History interval' line to vary")
+endif()
+file(GLOB fragments "${SCENE_DIR}/*.prm")
 
 set(first "")
 foreach(interval ${intervals})
@@ -28,6 +35,7 @@ foreach(interval ${intervals})
   rc_fresh_dir("${run_dir}")
   string(REGEX REPLACE "set History interval *= *[^\n]*" "set History interval = ${interval}"
          text "${scene_text}")
+  file(COPY ${fragments} DESTINATION "${run_dir}")
   file(WRITE "${run_dir}/scene.prm" "${text}")
   rc_run(r "${run_dir}" --threads 1 scene.prm)
   rc_expect_status(r 0)

@@ -120,8 +120,11 @@ TEST(ImpactSequence, EachStageStartsFromThePreviousState)
   EXPECT_GT(stages[1].broken_joints, 0u);
   EXPECT_GT(stages[2].broken_joints, stages[1].broken_joints);
   EXPECT_GT(stages[2].residual_midspan_displacement, stages[1].residual_midspan_displacement);
-  // the settling work is booked in the ledger's own column
-  EXPECT_NEAR(settling_column.back(), settling_total, 1e-9 * settling_total + 1e-12);
+  // the settling work is booked in the ledger's own column; its last row is written during
+  // the run's last step, before the last stage's end books that step's work (about 1e-6
+  // of the total here), so the two agree to that
+  EXPECT_LE(settling_column.back(), settling_total);
+  EXPECT_NEAR(settling_column.back(), settling_total, 1e-5 * settling_total);
   for (unsigned int i = 1; i < stage_column.size(); ++i)
     EXPECT_GE(stage_column[i], stage_column[i - 1]);
   EXPECT_EQ(stage_column.front(), 1.0);
@@ -130,22 +133,29 @@ TEST(ImpactSequence, EachStageStartsFromThePreviousState)
 }
 
 // Dynamic relaxation must not change where the beam comes to rest: the heavy impact on
-// the undamaged beam with the settling damping, against the same impact left to ring down
-// for 50 ms by the concrete's own viscous damping, whose mean deflection over its last
-// 20 ms (about five periods of the first mode) is where it oscillates about.
+// the undamaged beam with the scene's viscous settling damping and with kinetic damping,
+// against the same impact left to ring down for 50 ms by the concrete's own viscous
+// damping, whose mean deflection over its last 20 ms (about five periods of the first
+// mode) is where it oscillates about. Kinetic damping needs no coefficient and must come
+// to rest sooner than the viscous 300 1/s (which is about a fifth of critical here).
 TEST(ImpactSequence, SettlingGivesTheResidualDeflectionOfALongFreeRun)
 {
   app::Scene settled = app::read_scene((scenes / "scene.prm").string());
   settled.impacts.stages.erase(settled.impacts.stages.begin()); // the 14 kg impact first
   settled.impacts.stages.resize(1);
+  app::Scene kinetic = settled;
+  kinetic.impacts.stages[0].settling_damping = 0.0;
+  kinetic.impacts.stages[0].settling_method  = app::SettlingMethod::kinetic;
   app::Scene free_run = settled;
   free_run.impacts.stages[0].settling_damping = 0.0;
   free_run.impacts.stages[0].rest_time = free_run.impacts.stages[0].rest_kinetic_energy =
     free_run.impacts.stages[0].rest_midspan_velocity = 0.0;
   free_run.impacts.stages[0].maximum_duration = 0.05;
   const auto a = run(settled, "settled").stages.at(0);
+  const auto k = run(kinetic, "kinetic");
   const auto b = run(free_run, "free_run").stages.at(0);
   EXPECT_EQ(a.end_reason, "at rest");
+  EXPECT_EQ(k.stages.at(0).end_reason, "at rest");
   EXPECT_EQ(b.end_reason, "maximum duration");
   EXPECT_EQ(b.settling_energy, 0.0);
   const auto out   = std::filesystem::current_path() / "impact_sequence_test_out" / "free_run" / "history.csv";
@@ -158,12 +168,22 @@ TEST(ImpactSequence, SettlingGivesTheResidualDeflectionOfALongFreeRun)
       sum -= u[i], ++count;
   ASSERT_GT(count, 100u);
   const double free_mean = sum / count;
-  std::cout << "residual midspan deflection: settled " << 1e3 * a.residual_midspan_displacement
+  const auto  &c         = k.stages.at(0);
+  std::cout << "residual midspan deflection: viscous settling " << 1e3 * a.residual_midspan_displacement
             << " mm at " << 1e3 * a.end_time << " ms (peak " << 1e3 * a.peak_midspan_displacement
-            << " mm), free run " << 1e3 * free_mean << " mm (mean of its last 20 ms), "
+            << " mm, settling " << a.settling_energy << " J), kinetic damping "
+            << 1e3 * c.residual_midspan_displacement << " mm at " << 1e3 * c.end_time << " ms (settling "
+            << c.settling_energy << " J), free run " << 1e3 * free_mean << " mm (mean of its last 20 ms), "
             << 1e3 * b.residual_midspan_displacement << " mm at " << 1e3 * b.end_time << " ms\n";
   EXPECT_GT(a.residual_midspan_displacement, 0.02 * a.peak_midspan_displacement);
   EXPECT_NEAR(a.residual_midspan_displacement, free_mean, 0.1 * free_mean + 1e-5);
+  // kinetic damping: the same impact (the peak comes as the weight is lifted), the same
+  // rest state, sooner
+  EXPECT_NEAR(c.peak_midspan_displacement, a.peak_midspan_displacement, 0.01 * a.peak_midspan_displacement);
+  EXPECT_NEAR(c.residual_midspan_displacement, free_mean, 0.1 * free_mean + 1e-5);
+  EXPECT_LT(c.end_time, a.end_time);
+  EXPECT_GT(c.settling_energy, 0.0);
+  EXPECT_LT(k.max_relative_residual, 6e-3); // the resets are booked as work: the ledger closes
 }
 
 // The sequence adds nothing that depends on the thread count (the contact pass of this

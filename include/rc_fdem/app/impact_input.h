@@ -7,6 +7,13 @@
 
 namespace rc_fdem::app
 {
+  /** How a stage brings the beam to rest once the weight is lifted (loading/settling_damping.h). */
+  enum class SettlingMethod
+  {
+    viscous, // mass-proportional damping 'Settling damping'
+    kinetic  // kinetic damping: the velocities taken to zero at each kinetic-energy peak
+  };
+
   /**
    * One impact of a sequence ('subsection Impact <k>'): the drop-weight, its speed and
    * starting gap, and how the stage ends (doc/impact_sequences.md).
@@ -21,7 +28,8 @@ namespace rc_fdem::app
     double rest_kinetic_energy   = 0.0; // J, of the whole model
     double rest_midspan_velocity = 0.0; // m/s, |v| of the midspan probe's nodes
     double rest_time             = 0.0; // s the two must hold
-    double settling_damping      = 0.0; // 1/s, mass-proportional, once the weight is lifted away
+    SettlingMethod settling_method = SettlingMethod::viscous;
+    double settling_damping      = 0.0; // 1/s, mass-proportional (viscous), once the weight is lifted away
 
     bool
     ends_at_rest() const

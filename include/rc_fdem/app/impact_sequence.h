@@ -78,11 +78,12 @@ namespace rc_fdem::app
     complete_ledger(energy::EnergyLedger &ledger);
 
     /**
-     * After each step. `ledger`: the completed ledger of this step if it was a
-     * history step, else nullptr. Returns true when the last stage has ended.
+     * After each step: the stage's peaks, the lift of a rebounded weight, the settling's
+     * kinetic damping, the end of the stage (every step, whatever the output writes).
+     * Returns true when the last stage has ended.
      */
     bool
-    after_step(const ExplicitSolver &solver, const energy::EnergyLedger *ledger, double wall_time);
+    after_step(const ExplicitSolver &solver, double wall_time);
 
     /** A stage ended in the last after_step() (a moment for a VTU snapshot). */
     bool
@@ -164,6 +165,8 @@ namespace rc_fdem::app
     midspan_displacement() const;
     double
     midspan_velocity() const;
+    double
+    kinetic_energy() const; // of the whole model, v(n + 1/2), J
 
     const Scene                &scene;
     Model                      &model;
