@@ -4,8 +4,9 @@ deflection's first peak) with one knob turned at a time, and per run the change 
 result against the wall time it took.
 
 Knobs:
-  mesh      element size 50 / 35 / 25 / 17.5 / 12.5 mm (dt fraction 0.5); reference 12.5 mm
+  mesh      element size 50 / 35 / 25 / 17.5 / 12.5 mm (the scenes' dt fraction); reference 12.5 mm
   dt        'Time/Safety factor' 0.25 / 0.5 / 0.75 / 1.0 on the 25 mm mesh; reference 0.25
+            (the scenes' default is 0.75 since session 14: the 'base' run of the other knobs)
   effects   each effect off on the 25 mm mesh (rate effect, aggregate interlock, contact
             friction, viscous damping, the bars' dowel action); reference: all on. For an
             effect the "change" is what the effect contributes, not an error.
@@ -53,9 +54,10 @@ BARS = ("bottom", "top", "stirrups")
 KNOBS = {
     "mesh": [("h = 12.5 mm", 0.0125, {}), ("h = 17.5 mm", 0.0175, {}), ("h = 25 mm", 0.025, {}),
              ("h = 35 mm", 0.035, {}), ("h = 50 mm", 0.05, {})],
+    # (0.75 is the scenes' own since session 14; 0.5 was until then)
     "dt": [("dt = 0.25 dt_crit", 0.025, {"Time": {"Safety factor": "0.25"}}),
-           ("dt = 0.5 dt_crit", 0.025, {}),
-           ("dt = 0.75 dt_crit", 0.025, {"Time": {"Safety factor": "0.75"}}),
+           ("dt = 0.5 dt_crit", 0.025, {"Time": {"Safety factor": "0.5"}}),
+           ("dt = 0.75 dt_crit", 0.025, {}),
            ("dt = 1.0 dt_crit", 0.025, {"Time": {"Safety factor": "1.0"}})],
     "effects": [("all effects", 0.025, {}),
                 ("no rate effect", 0.025, {"Material concrete": {"Strain rate effect": "false"}}),

@@ -132,11 +132,11 @@ COMMON_HEADER = """# What the Toronto a-series scenes (parameters/ss1a.prm, ss2a
 """
 TIME_SECTION_FIRST_IMPACT = """subsection Time
   set End time      = 0.03
-  set Safety factor = 0.5
+  set Safety factor = 0.75
 end"""
 TIME_SECTION_SEQUENCE = """subsection Time
   set End time      = 0.3
-  set Safety factor = 0.5
+  set Safety factor = 0.75
 end"""
 SEQUENCE_SECTION = """subsection Impact sequence
   set Midspan probe = midspan_deflection
@@ -310,7 +310,7 @@ end
 
 subsection Time
   set End time      = {end_time:g}
-  set Safety factor = 0.5
+  set Safety factor = 0.75
 end
 
 subsection Output
