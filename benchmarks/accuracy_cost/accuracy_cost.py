@@ -22,7 +22,7 @@ Knobs:
 
 Each run is one thread; --jobs runs side by side (1 by default: the wall times are then those
 of one run on a machine otherwise idle; with 2 the two runs share the memory bandwidth). A run
-whose folder has a summary.json is not run again. The scenes come from
+whose folder has a summary.json of the same scene.prm is not run again. The scenes come from
 benchmarks/mesh_convergence/study.py (make_scene.py with its probes), with the knob's entries
 overridden. Writes the measured part of doc/accuracy_cost.md (between its two marker lines;
 the text around them is kept) and doc/figures/accuracy_cost.png (matplotlib, optional).
@@ -43,6 +43,8 @@ _spec = importlib.util.spec_from_file_location(
 mesh_study = importlib.util.module_from_spec(_spec)
 sys.path.insert(0, os.path.join(ROOT, "benchmarks", "mesh_convergence"))
 _spec.loader.exec_module(mesh_study)
+sys.path.insert(0, os.path.join(ROOT, "benchmarks"))
+from doc_markers import write_between_markers  # noqa: E402  (benchmarks/doc_markers.py)
 
 BEGIN = "<!-- accuracy_cost.py: measured part, begin -->"
 END = "<!-- accuracy_cost.py: measured part, end -->"
@@ -188,12 +190,8 @@ def plot(points, file):
 
 
 def write_doc(doc, measured):
-    text = open(doc).read() if os.path.exists(doc) else f"# What accuracy costs in time\n\n{BEGIN}\n{END}\n"
-    if BEGIN not in text or END not in text:
-        sys.exit(f"accuracy_cost.py: {doc} has no marker lines '{BEGIN}' / '{END}'")
-    a, b = text.index(BEGIN) + len(BEGIN), text.index(END)
-    with open(doc, "w") as f:
-        f.write(text[:a] + "\n" + measured + text[b:])
+    write_between_markers(doc, BEGIN, END, measured, "accuracy_cost.py",
+                          new_page=f"# What accuracy costs in time\n\n{BEGIN}\n{END}\n")
 
 
 def main():

@@ -11,7 +11,8 @@ usage: study.py [--specimen SS2a] [--end-time 0.009] [--sizes 0.05,0.035,0.025]
        study.py --table DIR... [--at 0.009] [--triplet 25,17.5,12.5] [--scatter-sizes ...]
 
 Each run is one thread (results do not depend on the thread count) and `--jobs` run side by
-side. A run whose output folder already has a summary.json is not run again, so the study can
+side. A run whose output folder already has a summary.json of the same scene.prm is not run again (a
+scene written anew with other entries is run again), so the study can
 be extended or resumed; the table is printed from all runs found. Variants (scene entries
 overridden, subsection -> entry -> value, by override of ../scene_edit.py) are in VARIANTS
 below.
@@ -86,8 +87,20 @@ def scene_for(args, size, variant):
     return folder
 
 
+def ran_this_scene(folder):
+    """True if the folder's finished run (out/summary.json) was of its present scene.prm (the
+    program keeps a copy in out/): a scene written anew with other entries (a changed
+    default of make_scene.py, say) must be run again, not read as the old run."""
+    try:
+        return (os.path.exists(os.path.join(folder, "out", "summary.json")) and
+                open(os.path.join(folder, "scene.prm")).read() ==
+                open(os.path.join(folder, "out", "scene.prm")).read())
+    except OSError:
+        return False
+
+
 def run(args, folder):
-    if os.path.exists(os.path.join(folder, "out", "summary.json")):
+    if ran_this_scene(folder):
         return folder
     env = dict(os.environ, OMP_WAIT_POLICY="PASSIVE")
     with open(os.path.join(folder, "run.log"), "w") as log:
@@ -354,6 +367,9 @@ def label(folder):
 
 
 def read_run(folder, variant, h_mm, at):
+    if os.path.exists(os.path.join(folder, "out", "summary.json")) and not ran_this_scene(folder):
+        return {"variant": variant, "h_mm": h_mm,
+                "failed": "out/ holds a run of another scene.prm (run the study again)"}
     try:
         row = figures(folder, at)
         row["l_cr"] = crack_spacing(folder)

@@ -36,8 +36,8 @@ SS3a, whose only measured figure is the impact force, to 3 ms.
 The band is reported two ways: the range of the runs (every one-at-a-time value and the
 base), and, wider, the base with the root sum of squares of each input's largest deviation
 below it and above it, side by side (the inputs taken as independent, each moving a result
-one way or both). "Inside" is judged on the range of the runs. Each run is one thread; a run whose folder holds out/summary.json is
-not run again. Writes the part of --doc between its two marker lines.
+one way or both). "Inside" is judged on the range of the runs. Each run is one thread; a
+run whose folder holds out/summary.json of the same scene.prm is not run again. Writes the part of --doc between its two marker lines.
 """
 import argparse
 import concurrent.futures
@@ -53,6 +53,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "benchmarks"))
 from scene_edit import override  # noqa: E402  (benchmarks/scene_edit.py)
+from doc_markers import write_between_markers  # noqa: E402  (benchmarks/doc_markers.py)
 
 _spec = importlib.util.spec_from_file_location(
     "mesh_study", os.path.join(ROOT, "benchmarks", "mesh_convergence", "study.py"))
@@ -188,6 +189,9 @@ def figures(folder):
 def report(args, cases):
     rows = {}
     for specimen, name, label, folder in cases:
+        if os.path.exists(os.path.join(folder, "out", "summary.json")) and not mesh_study.ran_this_scene(folder):
+            rows[(specimen, label)] = {"failed": "out/ holds a run of another scene.prm (run again)"}
+            continue
         try:
             rows[(specimen, label)] = figures(folder)
         except (OSError, KeyError, ValueError, IndexError) as e:
@@ -250,12 +254,7 @@ def report(args, cases):
 
 
 def write_doc(doc, measured):
-    text = open(doc).read()
-    if BEGIN not in text or END not in text:
-        sys.exit(f"ensemble.py: {doc} has no marker lines '{BEGIN}' / '{END}'")
-    a, b = text.index(BEGIN) + len(BEGIN), text.index(END)
-    with open(doc, "w") as f:
-        f.write(text[:a] + "\n" + measured + text[b:])
+    write_between_markers(doc, BEGIN, END, measured, "ensemble.py")
 
 
 def main():
