@@ -151,16 +151,6 @@ namespace rc_fdem::app
     return nodes.empty() ? 0.0 : v / nodes.size();
   }
 
-  double
-  ImpactSequence::kinetic_energy() const
-  {
-    const NodalState &s      = model.state;
-    double            energy = 0.0;
-    for (unsigned int i = 0; i < s.n_nodes(); ++i)
-      energy += 0.5 * s.mass[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
-    return energy;
-  }
-
   // What the ledger counts of the whole model's stored energy and of the weight's
   // kinetic energy and gravity work; moving the weight changes it by the handling work.
   double
@@ -342,7 +332,7 @@ namespace rc_fdem::app
         // end of a stage (and so the state the next impact meets); the kinetic energy
         // (of v(n + 1/2), a pass over the nodes) only once the midspan is slow
         const bool calm = std::abs(midspan_velocity()) < in.rest_midspan_velocity &&
-                          kinetic_energy() < in.rest_kinetic_energy;
+                          loading::kinetic_energy(model.state, false) < in.rest_kinetic_energy;
         if (!calm)
           rest_since = -1.0;
         else if (rest_since < 0.0)

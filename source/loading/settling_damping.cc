@@ -3,6 +3,17 @@
 
 namespace rc_fdem::loading
 {
+  double
+  kinetic_energy(const NodalState &state, const bool free_directions_only)
+  {
+    double energy = 0.0;
+    for (unsigned int i = 0; i < state.n_nodes(); ++i)
+      energy += 0.5 * state.mass[i] *
+                ((!free_directions_only || state.inverse_mass_x[i] > 0.0 ? state.vx[i] * state.vx[i] : 0.0) +
+                 (!free_directions_only || state.inverse_mass_y[i] > 0.0 ? state.vy[i] * state.vy[i] : 0.0));
+    return energy;
+  }
+
   SettlingDamping::SettlingDamping(const unsigned int n_nodes)
     : last_fx(n_nodes, 0.0)
     , last_fy(n_nodes, 0.0)
@@ -65,12 +76,8 @@ namespace rc_fdem::loading
       return false;
     // the kinetic energy of v(n + 1/2) on the free directions (inverse mass 0: fixed,
     // prescribed or lifted away), summed in node order
-    const unsigned int n      = state.n_nodes();
-    double             energy = 0.0;
-    for (unsigned int i = 0; i < n; ++i)
-      energy += 0.5 * state.mass[i] *
-                ((state.inverse_mass_x[i] > 0.0 ? state.vx[i] * state.vx[i] : 0.0) +
-                 (state.inverse_mass_y[i] > 0.0 ? state.vy[i] * state.vy[i] : 0.0));
+    const unsigned int n         = state.n_nodes();
+    const double       energy    = kinetic_energy(state, true);
     const bool past_peak = energy < last_kinetic_energy;
     last_kinetic_energy  = past_peak ? 0.0 : energy;
     if (!past_peak)
@@ -88,7 +95,6 @@ namespace rc_fdem::loading
           state.y[i] -= half_dt * state.vy[i], state.vy[i] = 0.0;
       }
     removed += energy;
-    ++resets;
     return true;
   }
 
@@ -97,7 +103,7 @@ namespace rc_fdem::loading
   {
     checkpoint::Scope out(file, prefix);
     out.write("alpha", alpha);
-    out.write("kinetic", std::vector<unsigned int>{kinetic, resets});
+    out.write("kinetic", static_cast<unsigned int>(kinetic));
     out.write("last_kinetic_energy", last_kinetic_energy);
     out.write("pending", static_cast<unsigned int>(pending));
     out.write("last_fx", last_fx);
@@ -110,9 +116,7 @@ namespace rc_fdem::loading
   {
     const checkpoint::Scope in(file, prefix);
     alpha   = in.read_value<double>("alpha");
-    std::vector<unsigned int> k;
-    in.read_sized("kinetic", k, 2);
-    kinetic             = k[0] != 0, resets = k[1];
+    kinetic             = in.read_value<unsigned int>("kinetic") != 0;
     last_kinetic_energy = in.read_value<double>("last_kinetic_energy");
     pending = in.read_value<unsigned int>("pending") != 0;
     in.read_sized("last_fx", last_fx, last_fx.size());

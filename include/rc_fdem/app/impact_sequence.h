@@ -165,8 +165,6 @@ namespace rc_fdem::app
     midspan_displacement() const;
     double
     midspan_velocity() const;
-    double
-    kinetic_energy() const; // of the whole model, v(n + 1/2), J
 
     const Scene                &scene;
     Model                      &model;

@@ -7,6 +7,14 @@
 namespace rc_fdem::loading
 {
   /**
+   * Kinetic energy of the half-step velocities, J, summed in node order (the same on any
+   * thread count); `free_directions_only`: without the fixed and prescribed directions
+   * (inverse mass 0), whose motion no settling can take.
+   */
+  double
+  kinetic_energy(const NodalState &state, bool free_directions_only);
+
+  /**
    * Dynamic relaxation of the beam to its residual state between impacts, switched on
    * and off by an impact sequence, in one of two forms:
    *  - viscous: mass-proportional damping f = -alpha m v on every free node;
@@ -54,12 +62,6 @@ namespace rc_fdem::loading
     void
     book_pending_work(const NodalState &state, double dt);
 
-    /** Velocity resets of the kinetic form since the pass was built. */
-    unsigned int
-    kinetic_resets() const
-    {
-      return resets;
-    }
 
     void
     add_forces(const NodalState &state, NodalLoads &loads, double time, double dt,
@@ -104,7 +106,6 @@ namespace rc_fdem::loading
     double              alpha   = 0.0;
     bool                kinetic = false;
     double              last_kinetic_energy = 0.0; // J, of the free nodes at the last call
-    unsigned int        resets  = 0;
     bool                pending = false; // forces of the last call still to be booked
     std::vector<double> last_fx, last_fy;
     double              removed = 0.0;
