@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -140,39 +141,61 @@ namespace
     EXPECT_NEAR(factor, 1.5, 1e-12);
   }
 
-  // The pass's shortcut (no pow where the limiter clamps) must give the bits of the
-  // limiter applied to the exact DIF, for every rate and every factor a point can
-  // carry (a bracket too narrow by one octave fails here).
-  TEST(FactorRateLimiter, ShortcutGivesTheBitsOfTheExactDif)
+  // The kernel's DIF is tabulated (256 nodes per octave, linear between them, the larger
+  // branch): within its stated 5e-7 of the exact DIF at every rate, for strengths that
+  // give delta from 0.015 to 0.06 and for three caps. An interval index off by one, or
+  // the fraction read from the wrong mantissa bits, misses by 1e-4 or more.
+  TEST(TensileDif, TabulatedDifIsWithinItsStatedErrorOfTheExact)
   {
     for (const double strength : {20.0e6, 47.0e6, 80.0e6})
       for (const double cap : {10.0, 160.0, 1.0e4})
         {
-          const auto p = make_tensile_dif_parameters(strength, cap);
-          for (double log_rate = -9.0; log_rate < 5.0; log_rate += 0.0137)
-            for (double previous = 1.0; previous < 2.5; previous += 0.00731)
-              for (const double change : {0.0, 1e-4, 1e-3, 0.05})
-                {
-                  const double rate  = std::pow(10.0, log_rate);
-                  const double exact = limit_factor_change(
-                    previous, tensile_dynamic_increase_factor(p, rate), change);
-                  const double fast = rate_limited_dynamic_factor(p, rate, previous, change);
-                  ASSERT_EQ(fast, exact) << "f'c " << strength << ", rate " << rate
-                                         << ", factor " << previous << ", change " << change;
-                }
+          const auto p       = make_tensile_dif_parameters(strength, cap);
+          double     largest = 0.0;
+          for (double log_rate = -6.0; log_rate < 4.3; log_rate += 0.000173)
+            {
+              const double rate  = std::pow(10.0, log_rate);
+              const double exact = tensile_dynamic_increase_factor(p, rate);
+              const double error = relative_error(tabulated_dynamic_increase_factor(p, rate), exact);
+              ASSERT_LT(error, 5e-7) << "f'c " << strength << ", cap " << cap << ", rate " << rate;
+              largest = std::max(largest, error);
+            }
+          // the bound is the interpolation's, not slack: the cube root's error nears it
+          EXPECT_GT(largest, 1e-7) << "f'c " << strength << ", cap " << cap;
+          // at and below rate_s, for a closing point and for NaN: exactly 1
+          for (const double rate : {1e-6, 1e-9, 0.0, -3.0, std::numeric_limits<double>::quiet_NaN()})
+            EXPECT_EQ(tabulated_dynamic_increase_factor(p, rate), 1.0) << rate;
+          // past the cap: the cap's value
+          EXPECT_EQ(tabulated_dynamic_increase_factor(p, 10.0 * cap), tabulated_dynamic_increase_factor(p, cap));
+          EXPECT_LT(relative_error(tabulated_dynamic_increase_factor(p, cap),
+                                   tensile_dynamic_increase_factor(p, cap)), 5e-7);
         }
-    // exactly at the bracket boundaries (and next to them), the branch point among them
+    // at the nodes, the exact value of the larger branch (the branch point among them)
     const auto p = make_tensile_dif_parameters(47.0e6);
-    for (int b = 0; b < dif_brackets; ++b)
-      for (const double scale : {1.0 - 1e-15, 1.0, 1.0 + 1e-15})
-        for (const double previous : {1.0, p.bracket_below[b], p.bracket_above[b], 2.0})
+    for (std::int64_t b = 0; b <= p.last_interval; ++b)
+      {
+        const double ratio = std::ldexp(1.0 + double(b % dif_nodes_per_octave) / dif_nodes_per_octave,
+                                        int(b / dif_nodes_per_octave));
+        const double rate  = dif_static_strain_rate * ratio;
+        if (rate > p.max_strain_rate)
+          break; // capped: the cap's value (above)
+        ASSERT_LT(relative_error(tabulated_dynamic_increase_factor(p, rate),
+                                 tensile_dynamic_increase_factor(p, rate)), 1e-14) << "node " << b;
+      }
+  }
+
+  // The factor a point carries: the limiter applied to the tabulated DIF.
+  TEST(FactorRateLimiter, FollowsTheTabulatedDifWithinItsStep)
+  {
+    const auto p = make_tensile_dif_parameters(47.0e6);
+    for (double log_rate = -9.0; log_rate < 3.0; log_rate += 0.0137)
+      for (double previous = 1.0; previous < 2.5; previous += 0.00731)
+        for (const double change : {0.0, 1e-4, 1e-3, 0.05})
           {
-            const double ratio = std::ldexp(1.0 + double(b % dif_steps_per_octave) / dif_steps_per_octave,
-                                            b / dif_steps_per_octave);
-            const double rate  = dif_static_strain_rate * ratio * scale;
-            ASSERT_EQ(rate_limited_dynamic_factor(p, rate, previous, 1e-3),
-                      limit_factor_change(previous, tensile_dynamic_increase_factor(p, rate), 1e-3))
-              << "bracket " << b << ", rate " << rate << ", factor " << previous;
+            const double rate = std::pow(10.0, log_rate);
+            ASSERT_EQ(rate_limited_dynamic_factor(p, rate, previous, change),
+                      limit_factor_change(previous, tabulated_dynamic_increase_factor(p, rate), change));
           }
+    EXPECT_DOUBLE_EQ(rate_limited_dynamic_factor(p, 1e-9, 1.5, 0.1), 1.4); // closing: towards 1
   }
 } // namespace

@@ -408,7 +408,7 @@ TEST(FractureKernel, StrengthFactorRisesAtTheSameRateForAnyTimeStep)
 // to broken; after each pass, every point's traction and state against
 // evaluate_concrete_joint() with the separations the pass computed and the state
 // the point had before the pass. With the rate effect the short cut also finds the
-// strength factor where the limiter decides it without pow; the law then gets
+// strength factor (the tabulated DIF, vectorised); the law then gets
 // rate_limited_dynamic_factor() of the point's opening rate, as the full path does.
 namespace
 {

@@ -13,8 +13,7 @@
 //   0. with the rate effect, the points' last opening, factor and damage into chunk arrays;
 //   1. frame, separations and the intact elastic tractions (vectorised), with a
 //      flag on every point below both elastic limits; with the rate effect, loop
-//      1b does the tractions, at the strength factor where the limiter decides it
-//      without pow;
+//      1b does the tractions, at the strength factor of the tabulated DIF (no pow);
 //   2. the full law (damage, exp, mixed mode, strain rate) for all other points;
 //   3. forces into the slots (vectorised);
 //   4. work of the step and the points' last separation and traction, in joint order.
@@ -152,7 +151,7 @@ namespace rc_fdem::joints
 
     // Per joint of the chunk: the frame; per point ([p][i]): separations, tractions
     // and whether the point is below both elastic limits.
-    alignas(64) double tangent_x[chunk], tangent_y[chunk];
+    alignas(64) double tangent_x[chunk], tangent_y[chunk], midline_length[chunk]; // loop 1's frame
     alignas(64) double opening[2][chunk], sliding[2][chunk];
     alignas(64) double normal[2][chunk], shear[2][chunk];
     alignas(64) bool   below_elastic_limits[2][chunk];
@@ -187,8 +186,8 @@ namespace rc_fdem::joints
 #pragma omp simd
     for (unsigned int i = 0; i < n; ++i)
       {
-        const auto [tx, ty, d0x, d0y, d1x, d1y] = joint_geometry(x, y, na0[i], na1[i], nb0[i], nb1[i]);
-        tangent_x[i] = tx, tangent_y[i] = ty;
+        const auto [tx, ty, d0x, d0y, d1x, d1y, length] = joint_geometry(x, y, na0[i], na1[i], nb0[i], nb1[i]);
+        tangent_x[i] = tx, tangent_y[i] = ty, midline_length[i] = length;
         point_forces[i] = 1.0;
         {
           const double ax = x[na1[i]] - x[na0[i]], ay = y[na1[i]] - y[na0[i]];
@@ -214,28 +213,28 @@ namespace rc_fdem::joints
           }
       }
 
-    // 1b. With the rate effect, per point: loop 2's rate and factor where the limiter
-    //     decides it without pow, the law's clamp of it (current_strength) and the
-    //     intact tractions at that factor. (A loop of its own: inside loop 1 the
-    //     bracket tables' gathers stop GCC from vectorising.)
+    // 1b. With the rate effect, per point: the factor (the tabulated DIF, no pow), the
+    //     law's clamp of it (current_strength) and the intact tractions at that factor.
+    //     (A loop of its own: inside loop 1 the tables' gathers stop GCC from vectorising.)
     if constexpr (rate_in_loop_1)
       for (unsigned int p = 0; p < 2; ++p)
         {
-          const double *const __restrict dif_below = g.dif.bracket_below.data();
-          const double *const __restrict dif_above = g.dif.bracket_above.data();
+          const double *const __restrict dif_lower = g.dif.lower_branch.data();
+          const double *const __restrict dif_upper = g.dif.upper_branch.data();
+          const std::int64_t             dif_last  = g.dif.last_interval;
 #pragma omp simd
           for (unsigned int i = 0; i < n; ++i)
             {
               const double o = opening[p][i], s = sliding[p][i], h = element_size[i];
               const double rate   = (o - last_opening[p][i]) * inv_dt / h;
-              bool         known;
-              const double factor = rate_limited_dynamic_factor_without_pow(
-                dif_below, dif_above, g.dif.max_strain_rate, rate, last_factor[p][i], max_factor_change, known);
+              const double factor = rate_limited_dynamic_factor(dif_lower, dif_upper, dif_last,
+                                                                g.dif.max_strain_rate, rate,
+                                                                last_factor[p][i], max_factor_change);
               const double k = std::min(law.max_strength_factor, std::max(1.0, factor));
               const auto   t = shear_softening ? intact_law.coupled_at_factor(h, o, s, k) :
                                                  intact_law.normal_only_at_factor(h, o, s, k);
               normal[p][i] = t.normal, shear[p][i] = t.shear, new_factor[p][i] = k;
-              below_elastic_limits[p][i] = t.below_limits & known & (last_damage[p][i] == 0.0);
+              below_elastic_limits[p][i] = t.below_limits & (last_damage[p][i] == 0.0);
             }
         }
 
@@ -255,7 +254,7 @@ namespace rc_fdem::joints
           points[2 * i].law.damage = points[2 * i + 1].law.damage = 1.0;
         if (is_broken(points[2 * i].law) && is_broken(points[2 * i + 1].law))
           {
-            const auto [tx, ty, d0x, d0y, d1x, d1y] =
+            [[maybe_unused]] const auto [tx, ty, d0x, d0y, d1x, d1y, face_length] =
               face_a_geometry(x, y, na0[i], na1[i], nb0[i], nb1[i]);
             const bool switching = !points[2 * i].in_face_a_frame;
             tangent_x[i] = tx, tangent_y[i] = ty;
@@ -339,13 +338,10 @@ namespace rc_fdem::joints
           }
         // the frame turns with the mid-line m: dW/dtheta = sum (area/2)(sigma s - tau o);
         // its gradient is -/+ C n / (2 |m|) at the first / second ends of both faces
-        const double mx = 0.5 * (x[na1[i]] + x[nb1[i]] - x[na0[i]] - x[nb0[i]]);
-        const double my = 0.5 * (y[na1[i]] + y[nb1[i]] - y[na0[i]] - y[nb0[i]]);
         const double C  = half_area * (normal[0][i] * sliding[0][i] - shear[0][i] * opening[0][i] +
                                       normal[1][i] * sliding[1][i] - shear[1][i] * opening[1][i]);
         // (0 for joints broken at both points, whatever |m|, which may vanish there)
-        const double k = point_forces[i] * 0.5 * C /
-                         (std::sqrt(mx * mx + my * my) + (1.0 - point_forces[i]));
+        const double k = point_forces[i] * 0.5 * C / (midline_length[i] + (1.0 - point_forces[i]));
         const double cx = k * ty, cy = -k * tx; // k n
         sx[sa0[i]] = f0x - cx, sy[sa0[i]] = f0y - cy;
         sx[sa1[i]] = f1x + cx, sy[sa1[i]] = f1y + cy;

@@ -25,12 +25,16 @@ namespace rc_fdem::joints
   inline constexpr double dif_default_max_strain_rate = 160.0; // 1/s, top of the tested range
 
   /**
-   * Brackets of the DIF for the limiter's shortcut (rate_limited_dynamic_factor()):
-   * rate / rate_s from 1 to 2^48 (far past any rate cap) in octaves of 64 steps, each
-   * spanning a DIF ratio of 2^(delta / 64), about 1.0003.
+   * The kernel's DIF is tabulated: the exact DIF of each branch at the nodes
+   * rate / rate_s = 2^e (1 + k / 256), linearly interpolated between them, the larger
+   * of the two branches taken (their exact values meet at 1/s, below it the first is
+   * the larger, above it the second). The relative error is below 5e-7 (h^2 f'' / 8
+   * with 256 nodes per octave: 4.2e-7 for the cube root, 5e-8 for rate^delta), far
+   * below the scatter of the fit; a point's factor needs no pow and the loop over the
+   * intact points vectorises (doc/performance.md, "The rate effect tabulated").
    */
-  inline constexpr int dif_octaves = 48, dif_steps_per_octave = 64;
-  inline constexpr int dif_brackets = dif_octaves * dif_steps_per_octave;
+  inline constexpr int dif_nodes_per_octave_log2 = 8;
+  inline constexpr int dif_nodes_per_octave      = 1 << dif_nodes_per_octave_log2;
 
   /** Precomputed constants of the tensile DIF. */
   struct TensileDifParameters
@@ -38,10 +42,10 @@ namespace rc_fdem::joints
     double exponent;        // delta, -
     double beta;            // -
     double max_strain_rate; // rates above are treated as this one, 1/s
-    // DIF at rate / rate_s = 2^e (1 + k / 64), bracket b = 64 e + k, widened by 1e-14
-    // down (below) and up (above): in bracket b the DIF lies in [below[b], above[b + 1]]
-    // (it rises with the rate; the widening covers pow's sub-ulp error)
-    std::vector<double> bracket_below, bracket_above;
+    // the exact DIF of each branch at node b = 256 e + k, rate / rate_s = 2^e (1 + k / 256),
+    // from rate_s up to the octave of max_strain_rate; intervals 0 ... last_interval
+    std::vector<double> lower_branch, upper_branch;
+    std::int64_t        last_interval = 0;
   };
 
   inline double
@@ -69,15 +73,16 @@ namespace rc_fdem::joints
                                   "above the static rate 1e-6/s");
     const double delta =
         1.0 / (1.0 + 8.0 * compressive_strength / dif_reference_compressive_strength);
-    TensileDifParameters p{delta, std::pow(10.0, 6.0 * delta - 2.0), max_strain_rate, {}, {}};
-    p.bracket_below.resize(dif_brackets + 1), p.bracket_above.resize(dif_brackets + 1);
-    for (int b = 0; b <= dif_brackets; ++b)
+    TensileDifParameters p{delta, std::pow(10.0, 6.0 * delta - 2.0), max_strain_rate, {}, {}, 0};
+    const int octaves = std::ilogb(max_strain_rate / dif_static_strain_rate) + 1;
+    p.last_interval   = std::int64_t(octaves) * dif_nodes_per_octave - 1;
+    p.lower_branch.resize(p.last_interval + 2), p.upper_branch.resize(p.last_interval + 2);
+    for (std::int64_t b = 0; b <= p.last_interval + 1; ++b)
       {
-        const double ratio = std::ldexp(1.0 + double(b % dif_steps_per_octave) / dif_steps_per_octave,
-                                        b / dif_steps_per_octave);
-        const double dif   = tensile_dynamic_increase_factor(p, dif_static_strain_rate * ratio);
-        p.bracket_below[b] = dif * (1.0 - 1e-14);
-        p.bracket_above[b] = dif * (1.0 + 1e-14);
+        const double ratio = std::ldexp(1.0 + double(b % dif_nodes_per_octave) / dif_nodes_per_octave,
+                                        int(b / dif_nodes_per_octave));
+        p.lower_branch[b] = std::pow(ratio, p.exponent);
+        p.upper_branch[b] = p.beta * std::cbrt(ratio);
       }
     return p;
   }
@@ -109,50 +114,60 @@ namespace rc_fdem::joints
   }
 
   /**
-   * rate_limited_dynamic_factor() without branches and without pow, for a loop that
-   * vectorises: the same bits wherever `known` comes out true. Known are the rates at
-   * or below rate_s (the DIF is 1) and those whose bracket lies wholly past the
-   * limiter's bounds; elsewhere the DIF needs pow. `below` / `above`: the parameters'
-   * bracket tables. (`known` is an argument, not a member of a returned struct, and
-   * the index a 64-bit min / max, not a ternary: so GCC 12 vectorises the caller.)
+   * The tabulated DIF (see dif_nodes_per_octave) at a strain rate, 1/s: 1 at or below
+   * rate_s (and for NaN), the rate capped at max_strain_rate. Without branches, so that
+   * a loop over points vectorises (gathers from the two branch tables); `lower`,
+   * `upper` and `last_interval` are the parameters' tables.
    */
   inline double
-  rate_limited_dynamic_factor_without_pow(const double *below, const double *above,
-                                          const double max_strain_rate, const double strain_rate,
-                                          const double previous, const double max_change,
-                                          bool &known) noexcept
+  tabulated_dynamic_increase_factor(const double *lower, const double *upper,
+                                    const std::int64_t last_interval, const double max_strain_rate,
+                                    const double strain_rate) noexcept
   {
-    const double       up = previous + max_change, down = previous - max_change;
-    const double       ratio   = std::min(max_strain_rate, strain_rate) / dif_static_strain_rate;
-    const std::int64_t bits    = __builtin_bit_cast(std::int64_t, ratio);
-    const std::int64_t bracket = ((bits >> 46) & 0x1ffff) - 1023 * dif_steps_per_octave;
-    const std::int64_t b = std::min<std::int64_t>(dif_brackets - 1, std::max<std::int64_t>(0, bracket));
-    const bool   in_table = b == bracket; // b: a valid index in every lane
-    const bool   slow     = !(strain_rate > dif_static_strain_rate); // also NaN: the DIF is 1
-    const double lowest = below[b], highest = above[b + 1]; // the DIF in the bracket
-    const bool   rises  = in_table & (lowest >= up);
-    const bool   falls  = in_table & (highest <= down);
-    known               = slow | rises | falls;
-    return slow ? std::min(up, std::max(down, 1.0)) : rises ? up : down;
+    constexpr int fraction_bits = 52 - dif_nodes_per_octave_log2; // mantissa bits below the node
+    const double       ratio    = std::min(max_strain_rate, strain_rate) / dif_static_strain_rate;
+    const std::int64_t bits     = __builtin_bit_cast(std::int64_t, ratio);
+    const std::int64_t node     = (bits >> fraction_bits) - std::int64_t(1023) * dif_nodes_per_octave;
+    // an index valid in every lane (rates below rate_s have none; they give 1 below)
+    const std::int64_t b = std::min<std::int64_t>(last_interval, std::max<std::int64_t>(0, node));
+    // the position in the interval, [0, 1): the bits below the node as the mantissa of a
+    // number in [1, 2), minus 1 (exact; GCC 12 does not vectorise the int-to-double
+    // conversion beside the ternary below)
+    constexpr std::int64_t below_node = (std::int64_t(1) << fraction_bits) - 1, one = 0x3ff0000000000000;
+    const double t = __builtin_bit_cast(double, ((bits & below_node) << dif_nodes_per_octave_log2) | one) - 1.0;
+    const double first  = lower[b] + (lower[b + 1] - lower[b]) * t;
+    const double second = upper[b] + (upper[b + 1] - upper[b]) * t;
+    const bool   slow   = !(strain_rate > dif_static_strain_rate); // also NaN
+    return slow ? 1.0 : std::max(first, second);
+  }
+
+  inline double
+  tabulated_dynamic_increase_factor(const TensileDifParameters &p, const double strain_rate) noexcept
+  {
+    return tabulated_dynamic_increase_factor(p.lower_branch.data(), p.upper_branch.data(),
+                                             p.last_interval, p.max_strain_rate, strain_rate);
   }
 
   /**
-   * limit_factor_change(previous, tensile_dynamic_increase_factor(p, strain_rate),
-   * max_change), bit for bit, without `pow` where the limiter clamps anyway: the
-   * octave of the rate brackets the DIF (parameters' octave tables), and when the
-   * bracket lies wholly above previous + max_change (or below previous - max_change)
-   * the result is that bound whatever the exact DIF. In an impact most intact points
-   * open faster or slower than their factor can follow, so most take this path.
+   * The factor a point carries into this step: the tabulated DIF of its strain rate,
+   * reached from `previous` by at most `max_change` (limit_factor_change()). The same
+   * operations in the vectorised pass and in the per-point law: the same bits.
    */
+  inline double
+  rate_limited_dynamic_factor(const double *lower, const double *upper, const std::int64_t last_interval,
+                              const double max_strain_rate, const double strain_rate,
+                              const double previous, const double max_change) noexcept
+  {
+    return limit_factor_change(
+      previous, tabulated_dynamic_increase_factor(lower, upper, last_interval, max_strain_rate, strain_rate),
+      max_change);
+  }
+
   inline double
   rate_limited_dynamic_factor(const TensileDifParameters &p, const double strain_rate,
                               const double previous, const double max_change) noexcept
   {
-    bool         known;
-    const double factor = rate_limited_dynamic_factor_without_pow(
-      p.bracket_below.data(), p.bracket_above.data(), p.max_strain_rate, strain_rate, previous,
-      max_change, known);
-    return known ? factor :
-                   limit_factor_change(previous, tensile_dynamic_increase_factor(p, strain_rate), max_change);
+    return rate_limited_dynamic_factor(p.lower_branch.data(), p.upper_branch.data(), p.last_interval,
+                                       p.max_strain_rate, strain_rate, previous, max_change);
   }
 } // namespace rc_fdem::joints

@@ -73,7 +73,8 @@ namespace rc_fdem::joints
 #pragma omp simd
     for (unsigned int j = begin; j < end; ++j)
       {
-        const auto [tx, ty, d0x, d0y, d1x, d1y] = joint_geometry(x, y, na0[j], na1[j], nb0[j], nb1[j]);
+        [[maybe_unused]] const auto [tx, ty, d0x, d0y, d1x, d1y, length] =
+          joint_geometry(x, y, na0[j], na1[j], nb0[j], nb1[j]);
         const double half_area = 0.5 * area[j];
         double f0x = 0.0, f0y = 0.0, f1x = 0.0, f1y = 0.0;
         for (unsigned int p = 0; p < 2; ++p)

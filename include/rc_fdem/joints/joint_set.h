@@ -42,12 +42,13 @@ namespace rc_fdem::joints
   /**
    * Current geometry of a joint: unit tangent (tx, ty) of the mid-line of the two
    * faces, from a0 to a1 (the normal out of side A is (ty, -tx)), and the gaps
-   * d0 = b0 - a0, d1 = b1 - a1. From the current mid-line, so the separations are
-   * objective under rigid rotation. One definition for every joint pass.
+   * d0 = b0 - a0, d1 = b1 - a1, and the length of the line the tangent is taken from.
+   * From the current mid-line, so the separations are objective under rigid rotation.
+   * One definition for every joint pass.
    */
   struct JointGeometry
   {
-    double tx, ty, d0x, d0y, d1x, d1y;
+    double tx, ty, d0x, d0y, d1x, d1y, length;
   };
 
   inline JointGeometry
@@ -56,9 +57,10 @@ namespace rc_fdem::joints
   {
     const double mx         = 0.5 * (x[a1] + x[b1] - x[a0] - x[b0]);
     const double my         = 0.5 * (y[a1] + y[b1] - y[a0] - y[b0]);
-    const double inv_length = 1.0 / std::sqrt(mx * mx + my * my);
+    const double length     = std::sqrt(mx * mx + my * my);
+    const double inv_length = 1.0 / length;
     return {mx * inv_length, my * inv_length, x[b0] - x[a0], y[b0] - y[a0],
-            x[b1] - x[a1], y[b1] - y[a1]};
+            x[b1] - x[a1], y[b1] - y[a1], length};
   }
 
   /**
@@ -70,9 +72,10 @@ namespace rc_fdem::joints
                   const unsigned int b0, const unsigned int b1)
   {
     const double ax         = x[a1] - x[a0], ay = y[a1] - y[a0];
-    const double inv_length = 1.0 / std::sqrt(ax * ax + ay * ay);
+    const double length     = std::sqrt(ax * ax + ay * ay);
+    const double inv_length = 1.0 / length;
     return {ax * inv_length, ay * inv_length, x[b0] - x[a0], y[b0] - y[a0],
-            x[b1] - x[a1], y[b1] - y[a1]};
+            x[b1] - x[a1], y[b1] - y[a1], length};
   }
 
   /** The two Gauss points on the edge, as the weight of the first end node. */
