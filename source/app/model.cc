@@ -202,7 +202,7 @@ namespace rc_fdem::app
           const auto &f       = scene.fracture[m];
           const auto &elastic = scene.materials[m];
           auto       &g       = model.fracture_groups[group_of_material[m]];
-          g.points.assign(2 * g.joints.n_joints, joints::ConcreteJointPoint{});
+          g.points.assign(2 * g.joints.n_joints);
           joints::ConcreteJointProperties in;
           in.tensile_strength        = f.tensile_strength;
           in.cohesion                = f.cohesion;

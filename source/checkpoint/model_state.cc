@@ -38,7 +38,16 @@ namespace rc_fdem::checkpoint
         out.write("slot_b0", J.slot_b0), out.write("slot_b1", J.slot_b1);
         out.write("area", J.area), out.write("element_size", J.element_size);
         out.write("mesh_joint", group.mesh_joint);
-        out.write("points", group.points);
+        const auto &P = group.points;
+        out.write("points/damage", P.damage), out.write("points/strength_factor", P.strength_factor);
+        out.write("points/normal_envelope_opening", P.normal_envelope_opening);
+        out.write("points/normal_residual_fraction", P.normal_residual_fraction);
+        out.write("points/shear_secant_fraction", P.shear_secant_fraction);
+        out.write("points/tension_share", P.tension_share);
+        out.write("points/opening", P.opening), out.write("points/sliding", P.sliding);
+        out.write("points/normal_traction", P.normal_traction);
+        out.write("points/shear_traction", P.shear_traction);
+        out.write("points/in_face_a_frame", P.in_face_a_frame);
         out.write("broken", group.broken);
         out.write("work", group.work);
       }
@@ -69,7 +78,17 @@ namespace rc_fdem::checkpoint
         in.read_sized("slot_a0", J.slot_a0, n), in.read_sized("slot_a1", J.slot_a1, n);
         in.read_sized("slot_b0", J.slot_b0, n), in.read_sized("slot_b1", J.slot_b1, n);
         in.read_sized("area", J.area, n), in.read_sized("element_size", J.element_size, n);
-        in.read_sized("points", group.points, 2 * n);
+        auto &P = group.points;
+        in.read_sized("points/damage", P.damage, 2 * n);
+        in.read_sized("points/strength_factor", P.strength_factor, 2 * n);
+        in.read_sized("points/normal_envelope_opening", P.normal_envelope_opening, 2 * n);
+        in.read_sized("points/normal_residual_fraction", P.normal_residual_fraction, 2 * n);
+        in.read_sized("points/shear_secant_fraction", P.shear_secant_fraction, 2 * n);
+        in.read_sized("points/tension_share", P.tension_share, 2 * n);
+        in.read_sized("points/opening", P.opening, 2 * n), in.read_sized("points/sliding", P.sliding, 2 * n);
+        in.read_sized("points/normal_traction", P.normal_traction, 2 * n);
+        in.read_sized("points/shear_traction", P.shear_traction, 2 * n);
+        in.read_sized("points/in_face_a_frame", P.in_face_a_frame, 2 * n);
         in.read("broken", group.broken);
         in.get("work", group.work);
         J.n_joints = n;

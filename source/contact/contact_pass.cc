@@ -164,7 +164,7 @@ namespace rc_fdem::contact
         // already deep in overlap would get its penalty energy from nothing.
         if (scan_damage)
           for (unsigned int j = 0; j < group.joints.n_joints; ++j)
-            if (group.points[2 * j].law.damage > 0.0 || group.points[2 * j + 1].law.damage > 0.0)
+            if (group.points.damage[2 * j] > 0.0 || group.points.damage[2 * j + 1] > 0.0)
               {
                 admit_joint(setup.joints[group.mesh_joint[j]]);
               }

@@ -27,7 +27,7 @@ namespace rc_fdem::joints
   {
     unsigned int n = 0;
     for (unsigned int j = 0; j < joints.n_joints; ++j)
-      n += points[2 * j].law.damage > 0.0 || points[2 * j + 1].law.damage > 0.0;
+      n += points.damage[2 * j] > 0.0 || points.damage[2 * j + 1] > 0.0;
     return n;
   }
 
@@ -50,14 +50,14 @@ namespace rc_fdem::joints
     unsigned int kept = 0;
     for (unsigned int j = 0; j < J.n_joints; ++j)
       {
-        const ConcreteJointPoint &p0 = g.points[2 * j], &p1 = g.points[2 * j + 1];
-        if (is_removable(p0, p1))
+        if (is_removable(g.points, j))
           {
             const unsigned int a0 = J.node_a0[j], a1 = J.node_a1[j], b0 = J.node_b0[j], b1 = J.node_b1[j];
             g.broken.push_back({g.mesh_joint[j], a0, a1, b0, b1, time, step,
                                 0.25 * (state.x[a0] + state.x[a1] + state.x[b0] + state.x[b1]),
                                 0.25 * (state.y[a0] + state.y[a1] + state.y[b0] + state.y[b1]),
-                                joint_damage_mode(p0.law, p1.law), J.area[j], J.element_size[j]});
+                                joint_damage_mode(g.points.law(2 * j), g.points.law(2 * j + 1)),
+                                J.area[j], J.element_size[j]});
             for (const unsigned int s : {J.slot_a0[j], J.slot_a1[j], J.slot_b0[j], J.slot_b1[j]})
               slots.fx[s] = 0.0, slots.fy[s] = 0.0;
             continue;
@@ -70,7 +70,7 @@ namespace rc_fdem::joints
             J.slot_b0[kept] = J.slot_b0[j], J.slot_b1[kept] = J.slot_b1[j];
             J.area[kept] = J.area[j], J.element_size[kept] = J.element_size[j];
             g.mesh_joint[kept] = g.mesh_joint[j];
-            g.points[2 * kept] = p0, g.points[2 * kept + 1] = p1;
+            g.points.move(2 * j, 2 * kept), g.points.move(2 * j + 1, 2 * kept + 1);
           }
         ++kept;
       }
@@ -79,7 +79,7 @@ namespace rc_fdem::joints
     for (auto *v : {&J.node_a0, &J.node_a1, &J.node_b0, &J.node_b1, &J.slot_a0, &J.slot_a1,
                     &J.slot_b0, &J.slot_b1, &g.mesh_joint})
       v->resize(kept);
-    J.area.resize(kept), J.element_size.resize(kept), g.points.resize(2 * kept);
+    J.area.resize(kept), J.element_size.resize(kept), g.points.truncate(2 * kept);
     return removed;
   }
 } // namespace rc_fdem::joints

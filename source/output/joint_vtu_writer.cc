@@ -65,7 +65,7 @@ namespace rc_fdem::output
             const unsigned int a0 = J.node_a0[j], a1 = J.node_a1[j], b0 = J.node_b0[j], b1 = J.node_b1[j];
             auto patch = joint_patch(s, a0, a1, b0, b1, patches.size());
             const auto [open, slide] = mean_separation(s, a0, a1, b0, b1);
-            const auto &p0 = group.points[2 * j].law, &p1 = group.points[2 * j + 1].law;
+            const joints::ConcreteJointState p0 = group.points.law(2 * j), p1 = group.points.law(2 * j + 1);
             const double d = std::max(p0.damage, p1.damage);
             set_line_field(patch, opening, open);
             set_line_field(patch, sliding, slide);

@@ -97,7 +97,7 @@ namespace rc_fdem
           for (unsigned int j = 0; j < g.joints.n_joints; ++j)
             for (unsigned int p = 0; p < 2; ++p)
               {
-                const auto  &pt  = g.points[2 * j + p];
+                const joints::ConcreteJointPoint pt = g.points[2 * j + p];
                 const double psi = 0.5 * g.joints.area[j] *
                                    joints::recoverable_energy_density(g.law, g.joints.element_size[j],
                                                                       pt.opening, pt.sliding, pt.law);
@@ -118,7 +118,7 @@ namespace rc_fdem
         for (const Site &site : top)
           {
             const auto  &g  = *site.group;
-            const auto  &pt = g.points[2 * site.joint + site.point];
+            const joints::ConcreteJointPoint pt = g.points[2 * site.joint + site.point];
             const auto  &J  = g.joints;
             const unsigned int j = site.joint;
             const unsigned int nodes[4] = {J.node_a0[j], J.node_a1[j], J.node_b0[j], J.node_b1[j]};

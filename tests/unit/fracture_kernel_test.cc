@@ -456,7 +456,7 @@ namespace
             m.state.x[i] = x0[i] + offset_x[i], m.state.y[i] = y0[i] + offset_y[i];
           }
         // the joints of this pass (the pass compacts broken joints only afterwards, in the group)
-        const std::vector<joints::ConcreteJointPoint> before = group.points;
+        const std::vector<joints::ConcreteJointPoint> before = group.points.to_vector();
         const std::vector<double>                     h(group.joints.element_size.begin(),
                                                         group.joints.element_size.begin() + group.joints.n_joints);
         group.pass(0, group.joints.n_joints, group, m.state, m.slots, dt);

@@ -38,8 +38,9 @@ namespace rc_fdem::app
     checkpoint::Stateful *part;
   };
 
-  /** Bumped whenever the layout or meaning of a dataset changes. */
-  inline constexpr unsigned int checkpoint_format_version = 1;
+  /** Bumped whenever the layout or meaning of a dataset changes (2: the concrete joints'
+   *  points as one dataset per member, the settling's `kinetic` one value; session 15). */
+  inline constexpr unsigned int checkpoint_format_version = 2;
   inline constexpr const char  *checkpoint_file_name      = "checkpoint.h5";
 
   /** Hash of the entries that define the model: all but Output/ and Time/End time. */

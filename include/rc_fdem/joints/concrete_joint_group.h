@@ -2,6 +2,7 @@
 
 #include <rc_fdem/joints/aggregate_interlock.h>
 #include <rc_fdem/joints/concrete_joint_law.h>
+#include <rc_fdem/joints/concrete_joint_points.h>
 #include <rc_fdem/joints/dynamic_increase_factor.h>
 #include <rc_fdem/joints/edge_force_slots.h>
 #include <rc_fdem/joints/joint_set.h>
@@ -12,21 +13,6 @@
 
 namespace rc_fdem::joints
 {
-  /**
-   * One integration point of a concrete joint: the law's history plus the separation
-   * and traction of the last pass, which give the opening rate (strength factor) and
-   * the trapezoid of traction over the separation increment (work done on the joint).
-   */
-  struct ConcreteJointPoint
-  {
-    ConcreteJointState law;
-    double             opening = 0.0, sliding = 0.0;               // m, at the last pass
-    double             normal_traction = 0.0, shear_traction = 0.0; // Pa, at the last pass
-    // Broken at both points, the joint measures in face A's frame from then on
-    // (concrete_joint_pass.h, loop 2); set on both points at the switch.
-    bool in_face_a_frame = false;
-  };
-
   /** A joint that broke: where, when and how; its faces are free from then on. */
   struct BrokenJoint
   {
@@ -71,7 +57,7 @@ namespace rc_fdem::joints
 
     JointSet                        joints;     // live joints only
     std::vector<unsigned int>       mesh_joint; // per live joint: index into the mesh's joints
-    std::vector<ConcreteJointPoint> points;     // 2 per live joint
+    ConcreteJointPoints             points;     // 2 per live joint
     std::vector<BrokenJoint>        broken;     // in the order they broke
 
     ConcretePass pass = nullptr, pass_with_energy = nullptr;
@@ -93,14 +79,29 @@ namespace rc_fdem::joints
    * would still overlap, and contact would find them deep in each other.)
    */
   inline bool
-  is_removable(const ConcreteJointPoint &first, const ConcreteJointPoint &second) noexcept
+  is_removable(const double first_damage, const double first_opening, const double second_damage,
+               const double second_opening) noexcept
   {
-    if (!is_broken(first.law) || !is_broken(second.law))
+    if (!(first_damage >= 1.0) || !(second_damage >= 1.0)) // is_broken()
       return false;
     // points at t0 = 1 - w0 and t1 = w0 along the edge from its first end
     const double t0 = 1.0 - gauss_weight_first_end[0], t1 = 1.0 - gauss_weight_first_end[1];
-    const double slope = (second.opening - first.opening) / (t1 - t0);
-    return first.opening - t0 * slope >= 0.0 && second.opening + (1.0 - t1) * slope >= 0.0;
+    const double slope = (second_opening - first_opening) / (t1 - t0);
+    return first_opening - t0 * slope >= 0.0 && second_opening + (1.0 - t1) * slope >= 0.0;
+  }
+
+  inline bool
+  is_removable(const ConcreteJointPoint &first, const ConcreteJointPoint &second) noexcept
+  {
+    return is_removable(first.law.damage, first.opening, second.law.damage, second.opening);
+  }
+
+  /** is_removable() of joint j of `points`. */
+  inline bool
+  is_removable(const ConcreteJointPoints &points, const std::size_t j) noexcept
+  {
+    return is_removable(points.damage[2 * j], points.opening[2 * j], points.damage[2 * j + 1],
+                        points.opening[2 * j + 1]);
   }
 
   /**

@@ -10,13 +10,15 @@
 // parabola of eq. 2 in tension and linear in sliding, and leaves the state alone.
 // The pass therefore runs in chunks of joints, in four loops (doc/performance.md,
 // "Fracture"):
-//   0. with the rate effect, the points' last opening, factor and damage into chunk arrays;
+//   0. with the rate effect, the points' last opening, factor and damage into chunk arrays
+//      (the points are a structure of arrays, ConcreteJointPoints);
 //   1. frame, separations and the intact elastic tractions (vectorised), with a
 //      flag on every point below both elastic limits; with the rate effect, loop
 //      1b does the tractions, at the strength factor of the tabulated DIF (no pow);
 //   2. the full law (damage, exp, mixed mode, strain rate) for all other points;
 //   3. forces into the slots (vectorised);
-//   4. work of the step and the points' last separation and traction, in joint order.
+//   4. work of the step and the points' last separation and traction (vectorised), the
+//      work summed in joint order.
 // The arithmetic is the law's own, operation for operation: the results are the
 // same bits as calling evaluate_concrete_joint() at every point.
 
@@ -144,7 +146,19 @@ namespace rc_fdem::joints
     const unsigned int *const __restrict sb1 = J.slot_b1.data() + first;
     const double *const __restrict area         = J.area.data() + first;
     const double *const __restrict element_size = J.element_size.data() + first;
-    ConcreteJointPoint *const __restrict points = g.points.data() + 2 * first;
+    // the points' arrays from this chunk's first point on (point p of joint i: 2 i + p)
+    ConcreteJointPoints &P = g.points; // (used through the pointers below only)
+    double *const __restrict damage          = P.damage.data() + 2 * first;
+    double *const __restrict strength_factor = P.strength_factor.data() + 2 * first;
+    double *const __restrict last_o          = P.opening.data() + 2 * first;
+    double *const __restrict last_s          = P.sliding.data() + 2 * first;
+    double *const __restrict last_sigma      = P.normal_traction.data() + 2 * first;
+    double *const __restrict last_tau        = P.shear_traction.data() + 2 * first;
+    unsigned char *const __restrict face_a_frame = P.in_face_a_frame.data() + 2 * first;
+    double *const __restrict envelope_opening  = P.normal_envelope_opening.data() + 2 * first;
+    double *const __restrict residual_fraction = P.normal_residual_fraction.data() + 2 * first;
+    double *const __restrict secant_fraction   = P.shear_secant_fraction.data() + 2 * first;
+    double *const __restrict tension_share     = P.tension_share.data() + 2 * first;
     const ConcreteJointParameters  &law         = g.law;
     const detail::IntactElasticLaw  intact_law(law);
     constexpr double w0 = gauss_weight_first_end[0], w1 = gauss_weight_first_end[1];
@@ -170,15 +184,16 @@ namespace rc_fdem::joints
     // per unit time, not per step: the DIF rises alike on every mesh and time step
     const double max_factor_change = g.max_factor_rate * dt;
 
-    // 0. With the rate effect, what loop 1 needs of the points' history, out of the
-    //    array of structs (whose strided loads would stop loop 1 from vectorising).
+    // 0. With the rate effect, what loop 1b needs of the points' history, per point
+    //    index p (the points' arrays interleave the two; strided loads in loop 1b
+    //    would stop it from vectorising).
     if constexpr (rate_in_loop_1)
-      for (unsigned int i = 0; i < n; ++i)
-        for (unsigned int p = 0; p < 2; ++p)
+      for (unsigned int p = 0; p < 2; ++p)
+#pragma omp simd
+        for (unsigned int i = 0; i < n; ++i)
           {
-            const ConcreteJointPoint &point = points[2 * i + p];
-            last_opening[p][i] = point.opening, last_factor[p][i] = point.law.strength_factor;
-            last_damage[p][i] = point.law.damage;
+            last_opening[p][i] = last_o[2 * i + p], last_factor[p][i] = strength_factor[2 * i + p];
+            last_damage[p][i] = damage[2 * i + p];
           }
 
     // 1. Frame and separations; the tractions of intact points below their limits
@@ -251,72 +266,78 @@ namespace rc_fdem::joints
         // the difference of the two frames now), so that the trapezoid's increment
         // stays the old frame's.
         if (turned_apart[i]) // a hinge about one point: see detail::cos_turn_limit
-          points[2 * i].law.damage = points[2 * i + 1].law.damage = 1.0;
-        if (is_broken(points[2 * i].law) && is_broken(points[2 * i + 1].law))
+          damage[2 * i] = damage[2 * i + 1] = 1.0;
+        if (damage[2 * i] >= 1.0 && damage[2 * i + 1] >= 1.0) // both broken (is_broken())
           {
             [[maybe_unused]] const auto [tx, ty, d0x, d0y, d1x, d1y, face_length] =
               face_a_geometry(x, y, na0[i], na1[i], nb0[i], nb1[i]);
-            const bool switching = !points[2 * i].in_face_a_frame;
+            const bool switching = !face_a_frame[2 * i];
             tangent_x[i] = tx, tangent_y[i] = ty;
             point_forces[i] = 0.0;
             in_face_a[n_in_face_a++] = i;
             for (unsigned int p = 0; p < 2; ++p)
               {
-                ConcreteJointPoint &point = points[2 * i + p];
                 const double        w     = p == 0 ? w0 : w1;
                 const double dx = w * d0x + (1.0 - w) * d1x, dy = w * d0y + (1.0 - w) * d1y;
                 const double o = dx * ty - dy * tx, s = dx * tx + dy * ty;
                 if (switching)
                   {
-                    point.opening += o - opening[p][i], point.sliding += s - sliding[p][i];
-                    point.in_face_a_frame = true;
+                    last_o[2 * i + p] += o - opening[p][i], last_s[2 * i + p] += s - sliding[p][i];
+                    face_a_frame[2 * i + p] = 1;
                   }
                 opening[p][i] = o, sliding[p][i] = s;
               }
           }
         for (unsigned int p = 0; p < 2; ++p)
         {
-          ConcreteJointPoint &point = points[2 * i + p];
-          if (below_elastic_limits[p][i] && point.law.damage == 0.0)
+          const unsigned int q = 2 * i + p;
+          if (below_elastic_limits[p][i] && damage[q] == 0.0)
             {
               // intact and elastic: loop 1's tractions are the law's, and so its factor
               if constexpr (rate_in_loop_1)
-                point.law.strength_factor = new_factor[p][i];
+                strength_factor[q] = new_factor[p][i];
               continue;
             }
           const double        h     = element_size[i];
           const double        o = opening[p][i], s = sliding[p][i];
+          ConcreteJointState  state{damage[q],           strength_factor[q],
+                                   envelope_opening[q],  residual_fraction[q],
+                                   secant_fraction[q],   tension_share[q]};
           double              factor = 1.0;
           if constexpr (strain_rate_effect)
-            if (point.law.damage == 0.0) // frozen by the law once softening starts
+            if (state.damage == 0.0) // frozen by the law once softening starts
               {
                 // strain rate = opening rate / h; closing counts as no rate
-                const double rate = (o - point.opening) * inv_dt / h;
-                factor = rate_limited_dynamic_factor(g.dif, rate, point.law.strength_factor,
+                const double rate = (o - last_o[q]) * inv_dt / h;
+                factor = rate_limited_dynamic_factor(g.dif, rate, state.strength_factor,
                                                      max_factor_change);
               }
           if constexpr (shear_softening)
             {
-              const JointTraction t = evaluate_concrete_joint(law, h, o, s, factor, point.law);
+              const JointTraction t = evaluate_concrete_joint(law, h, o, s, factor, state);
               normal[p][i] = t.normal, shear[p][i] = t.shear;
             }
           else
             {
               // sliding is elastic (penalty p_t / h) and does not damage the joint
-              const JointTraction t = evaluate_concrete_joint(law, h, o, 0.0, factor, point.law);
+              const JointTraction t = evaluate_concrete_joint(law, h, o, 0.0, factor, state);
               normal[p][i] = t.normal;
-              shear[p][i]  = is_broken(point.law) ? 0.0 : law.tangential_penalty / h * s;
+              shear[p][i]  = is_broken(state) ? 0.0 : law.tangential_penalty / h * s;
             }
           if constexpr (with_energy)
             {
               double psi;
               if constexpr (shear_softening)
-                psi = recoverable_energy_density(law, h, o, s, point.law);
+                psi = recoverable_energy_density(law, h, o, s, state);
               else
-                psi = recoverable_energy_density(law, h, o, 0.0, point.law) +
-                      (is_broken(point.law) ? 0.0 : 0.5 * shear[p][i] * s);
+                psi = recoverable_energy_density(law, h, o, 0.0, state) +
+                      (is_broken(state) ? 0.0 : 0.5 * shear[p][i] * s);
               result.recoverable += 0.5 * area[i] * psi;
             }
+          damage[q] = state.damage, strength_factor[q] = state.strength_factor;
+          envelope_opening[q] = state.normal_envelope_opening;
+          residual_fraction[q] = state.normal_residual_fraction;
+          secant_fraction[q] = state.shear_secant_fraction, tension_share[q] = state.tension_share;
         }
       }
 
@@ -365,25 +386,31 @@ namespace rc_fdem::joints
         sx[sa1[i]] += c * nx, sy[sa1[i]] += c * ny;
       }
 
-    // 4. Work of the step and the points' new last values, summed in joint order
-    //    (serial: the points are an array of structs, which GCC does not vectorise).
+    // 4. Work of the step per joint and the points' new last values (vectorised), then
+    //    the sum of the work in joint order (4b: the same sums as a serial loop).
+    alignas(64) double joint_work[chunk];
+#pragma omp simd
     for (unsigned int i = 0; i < n; ++i)
       {
-        const double half_area     = 0.5 * area[i];
-        double       work          = 0.0;
+        const double half_area = 0.5 * area[i];
+        double       work      = 0.0;
         for (unsigned int p = 0; p < 2; ++p)
           {
-            ConcreteJointPoint &point = points[2 * i + p];
-            const double        o = opening[p][i], s = sliding[p][i];
-            const double        sigma = normal[p][i], tau = shear[p][i];
+            const unsigned int q = 2 * i + p;
+            const double       o = opening[p][i], s = sliding[p][i];
+            const double       sigma = normal[p][i], tau = shear[p][i];
             // trapezoid of traction over the separation increment of this step
-            work += half_area * (0.5 * (sigma + point.normal_traction) * (o - point.opening) +
-                                 0.5 * (tau + point.shear_traction) * (s - point.sliding));
-            point.opening = o, point.sliding = s;
-            point.normal_traction = sigma, point.shear_traction = tau;
+            work += half_area * (0.5 * (sigma + last_sigma[q]) * (o - last_o[q]) +
+                                 0.5 * (tau + last_tau[q]) * (s - last_s[q]));
+            last_o[q] = o, last_s[q] = s;
+            last_sigma[q] = sigma, last_tau[q] = tau;
           }
-        result.work += work;
-        result.n_broken += is_removable(points[2 * i], points[2 * i + 1]);
+        joint_work[i] = work;
+      }
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        result.work += joint_work[i];
+        result.n_broken += is_removable(damage[2 * i], last_o[2 * i], damage[2 * i + 1], last_o[2 * i + 1]);
       }
   }
 
