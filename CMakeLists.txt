@@ -39,30 +39,19 @@ deal_ii_setup_target(rc_fdem_lib)
 target_compile_options(rc_fdem_lib PUBLIC ${RC_FDEM_CXX_FLAGS})
 target_link_libraries(rc_fdem_lib OpenMP::OpenMP_CXX)
 target_compile_definitions(rc_fdem_lib PUBLIC RC_FDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-# `rc_fdem --version`: the version and the git commit at configure time (re-run cmake
-# to update it); only source/app/version.cc includes them.
+# `rc_fdem --version`: the version and the git commit of the tree, in a generated header
+# written at configure time and again at every build (scripts/write_version.cmake; only
+# source/app/version.cc includes it, and it is rewritten only when its text changes).
 find_package(Git QUIET)
-set(RC_FDEM_GIT_COMMIT "")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
-                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE RC_FDEM_GIT_COMMIT
-                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_status)
-  if(NOT git_status EQUAL 0)
-    set(RC_FDEM_GIT_COMMIT "")
-  else()
-    execute_process(COMMAND ${GIT_EXECUTABLE} diff --quiet HEAD
-                    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} RESULT_VARIABLE git_dirty ERROR_QUIET)
-    if(NOT git_dirty EQUAL 0)
-      string(APPEND RC_FDEM_GIT_COMMIT "+changes")
-    endif()
-  endif()
-endif()
-# a generated header (rewritten only when its text changes), so that a new commit
-# rebuilds source/app/version.cc alone
-file(WRITE ${CMAKE_BINARY_DIR}/generated/rc_fdem_version.h.new
-     "#define RC_FDEM_VERSION \"${PROJECT_VERSION}\"\n#define RC_FDEM_GIT_COMMIT \"${RC_FDEM_GIT_COMMIT}\"\n")
-configure_file(${CMAKE_BINARY_DIR}/generated/rc_fdem_version.h.new
-               ${CMAKE_BINARY_DIR}/generated/rc_fdem_version.h COPYONLY)
+set(RC_FDEM_VERSION_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DOUT=${CMAKE_BINARY_DIR}/generated/rc_fdem_version.h -DVERSION=${PROJECT_VERSION}
+    -DGIT_EXECUTABLE=${GIT_EXECUTABLE})
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated)
+execute_process(COMMAND ${CMAKE_COMMAND} ${RC_FDEM_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/scripts/write_version.cmake)
+add_custom_target(rc_fdem_version
+                  COMMAND ${CMAKE_COMMAND} ${RC_FDEM_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/scripts/write_version.cmake
+                  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/rc_fdem_version.h VERBATIM)
+add_dependencies(rc_fdem_lib rc_fdem_version)
 target_include_directories(rc_fdem_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 # ---------------------------------------------------------------- application
