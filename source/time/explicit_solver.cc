@@ -48,6 +48,7 @@ namespace rc_fdem
           n_fracture_blocks.push_back(n_blocks(g.joints.n_joints, block_size));
           fracture_blocks.emplace_back(n_fracture_blocks.back());
         }
+    fracture_block_range = std::vector<std::atomic<std::uint64_t>>(n_fracture_blocks.size());
     if (parts.fracture_groups)
       for (ForcePass *pass : parts.force_passes)
         pass->attach_fracture_groups(*parts.fracture_groups);
@@ -143,6 +144,8 @@ namespace rc_fdem
     const unsigned int n_effects = costs.names().size();
     // every thread's clock starts where the region does: a thread's start-up goes to
     // its first charge, and the threads' shares add up to the region's wall time
+    for (unsigned int g = 0; g < n_groups; ++g)
+      fracture_block_range[g].store(n_fracture_blocks[g], std::memory_order_relaxed); // [0, n)
     const auto        region_start = Clock::now();
     Clock::time_point master_done; // thread 0's last charge: the join is charged from there
 #pragma omp parallel num_threads(threads)
@@ -154,19 +157,16 @@ namespace rc_fdem
         seconds[effect] += std::chrono::duration<double>(now - tick).count();
         tick = now;
       };
-      // The force passes (contact, bars, interlock, settling) run on one thread, in
-      // their order, while the others take joint blocks; the blocks are dynamic so
-      // that this thread joins them when it is done. Every block writes its own slots
-      // and result, summed in block order: the same bits whoever runs which block.
-      if (passes_beside_joint_blocks && !parts.force_passes.empty())
-        {
-#pragma omp single nowait
-          for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
-            {
-              parts.force_passes[p]->add_forces(parts.state, *parts.loads, current_time, dt, with_energy);
-              charge(pass_cost[p]);
-            }
-        }
+      // The force passes (contact, bars, interlock, settling) run on thread 0, in
+      // their order, while the others take joint blocks. Every block writes its own
+      // slots and result, summed in block order: the same bits whoever runs which block.
+      const bool first_thread = omp_get_thread_num() == 0;
+      if (passes_beside_joint_blocks && first_thread)
+        for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
+          {
+            parts.force_passes[p]->add_forces(parts.state, *parts.loads, current_time, dt, with_energy);
+            charge(pass_cost[p]);
+          }
 #pragma omp for schedule(dynamic, 1) nowait
       for (unsigned int b = 0; b < n_joint_blocks; ++b)
         joints::compute_joint_forces(b * block_size, std::min(n_jnt, (b + 1) * block_size),
@@ -180,8 +180,13 @@ namespace rc_fdem
           auto &group = (*parts.fracture_groups)[g];
           const joints::ConcretePass pass = with_energy ? group.pass_with_energy : group.pass;
           const unsigned int n = group.joints.n_joints;
-#pragma omp for schedule(dynamic, 1) nowait
-          for (unsigned int b = 0; b < n_fracture_blocks[g]; ++b)
+          // Thread 0 takes the group's blocks from the front once its passes are done,
+          // the others from the back, until they meet: each thread works on nearly the
+          // same joints every step, near the triangles of its static share below (the
+          // joints are in the triangles' order), so their positions and slots stay in
+          // its own cache; with dynamic blocks the pass cost two threads 1.8 times the
+          // CPU time of one (doc/performance.md).
+          for (unsigned int b; (b = take_fracture_block(g, first_thread)) != no_block;)
             fracture_blocks[g][b] = pass(b * block_size, std::min(n, (b + 1) * block_size), group,
                                          parts.state, parts.slots, dt);
           charge(fracture_cost[g]);
@@ -227,6 +232,23 @@ namespace rc_fdem
     current_time += dt;
     ++steps_done;
     costs.charge_since(triangle_cost, clock);
+  }
+
+  unsigned int
+  ExplicitSolver::take_fracture_block(const unsigned int g, const bool from_front)
+  {
+    // the untaken blocks [front, back) of group g, packed as front << 32 | back
+    std::atomic<std::uint64_t> &range = fracture_block_range[g];
+    std::uint64_t               now   = range.load(std::memory_order_relaxed);
+    for (;;)
+      {
+        const std::uint64_t front = now >> 32, back = now & 0xffffffffu;
+        if (front >= back)
+          return no_block;
+        const std::uint64_t next = from_front ? ((front + 1) << 32 | back) : (front << 32 | (back - 1));
+        if (range.compare_exchange_weak(now, next, std::memory_order_relaxed))
+          return from_front ? front : back - 1;
+      }
   }
 
   void

@@ -11,6 +11,8 @@
 #include <rc_fdem/time/failure_diagnosis.h>
 #include <rc_fdem/time/force_pass.h>
 
+#include <atomic>
+#include <cstdint>
 #include <string>
 
 #include <vector>
@@ -144,6 +146,10 @@ namespace rc_fdem
     stored_energy(double &bond_energy) const;
     void
     finish_fracture_passes(bool with_energy);
+    // the next untaken block of fracture group g, from the front or from the back; no_block: none
+    unsigned int
+    take_fracture_block(unsigned int g, bool from_front);
+    static constexpr unsigned int no_block = ~0u;
     void
     name_effects();
 
@@ -159,6 +165,7 @@ namespace rc_fdem
     // per fracture group: its per-block results, and its block count (changes as joints break)
     std::vector<std::vector<joints::ConcretePassBlock>> fracture_blocks;
     std::vector<unsigned int> n_fracture_blocks;
+    std::vector<std::atomic<std::uint64_t>> fracture_block_range; // per group: untaken blocks, this step
     double fracture_recoverable = 0.0; // of the last energy pass, J
 
     // what each effect cost: indices into `costs`, and the clock reads of the parallel
