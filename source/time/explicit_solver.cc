@@ -142,10 +142,10 @@ namespace rc_fdem
     // the scene's velocities are v(0): the first kick is half a step
     step_input.kick_fraction = steps_done == 0 ? 0.5 : 1.0;
     const unsigned int n_effects = costs.names().size();
-    // every thread's clock starts where the region does: a thread's start-up goes to
-    // its first charge, and the threads' shares add up to the region's wall time
     for (unsigned int g = 0; g < n_groups; ++g)
       fracture_block_range[g].store(n_fracture_blocks[g], std::memory_order_relaxed); // [0, n)
+    // every thread's clock starts where the region does: a thread's start-up goes to
+    // its first charge, and the threads' shares add up to the region's wall time
     const auto        region_start = Clock::now();
     Clock::time_point master_done; // thread 0's last charge: the join is charged from there
 #pragma omp parallel num_threads(threads)
@@ -182,8 +182,9 @@ namespace rc_fdem
           const unsigned int n = group.joints.n_joints;
           // Thread 0 takes the group's blocks from the front once its passes are done,
           // the others from the back, until they meet: each thread works on nearly the
-          // same joints every step, near the triangles of its static share below (the
-          // joints are in the triangles' order), so their positions and slots stay in
+          // same joints every step, mostly near the triangles of its static share below
+          // (joints follow the mesh's vertex numbering, triangles its element numbering,
+          // both spatially coherent in a Gmsh mesh), so their positions and slots stay in
           // its own cache; with dynamic blocks the pass cost two threads 1.8 times the
           // CPU time of one (doc/performance.md).
           for (unsigned int b; (b = take_fracture_block(g, first_thread)) != no_block;)
