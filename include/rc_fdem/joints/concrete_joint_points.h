@@ -98,22 +98,14 @@ namespace rc_fdem::joints
     void
     truncate(const std::size_t n)
     {
-      for (auto *v : {&damage, &strength_factor, &normal_envelope_opening, &normal_residual_fraction,
-                      &shear_secant_fraction, &tension_share, &opening, &sliding, &normal_traction,
-                      &shear_traction})
-        v->resize(n);
-      in_face_a_frame.resize(n);
+      for_each_array([n](auto &v) { v.resize(n); });
     }
 
     /** Point `from` copied to `to` (the compaction of broken joints). */
     void
     move(const std::size_t from, const std::size_t to)
     {
-      for (auto *v : {&damage, &strength_factor, &normal_envelope_opening, &normal_residual_fraction,
-                      &shear_secant_fraction, &tension_share, &opening, &sliding, &normal_traction,
-                      &shear_traction})
-        (*v)[to] = (*v)[from];
-      in_face_a_frame[to] = in_face_a_frame[from];
+      for_each_array([from, to](auto &v) { v[to] = v[from]; });
     }
 
     /** Every point, as values (tests compare states before and after a pass). */
@@ -125,6 +117,19 @@ namespace rc_fdem::joints
       for (std::size_t q = 0; q < size(); ++q)
         all.push_back((*this)[q]);
       return all;
+    }
+
+  private:
+    /** f(array) for every member array. */
+    template <typename F>
+    void
+    for_each_array(F f)
+    {
+      for (auto *v : {&damage, &strength_factor, &normal_envelope_opening, &normal_residual_fraction,
+                      &shear_secant_fraction, &tension_share, &opening, &sliding, &normal_traction,
+                      &shear_traction})
+        f(*v);
+      f(in_face_a_frame);
     }
   };
 } // namespace rc_fdem::joints
