@@ -117,9 +117,13 @@ TEST(ContactCrackVertex, TriangleTouchingTheCrackAtAVertexPushesBackFromTheFirst
       const double d = 0.004 + 0.0001 * i, energy = rig.step(d);
       const double delta = std::sqrt(2.0) * (d - 0.005); // overlap across the edge, m
       if (delta < -1e-9)
-        EXPECT_EQ(energy, 0.0) << "contact before the fragment reached T2, d = " << d;
+        {
+          EXPECT_EQ(energy, 0.0) << "contact before the fragment reached T2, d = " << d;
+        }
       else if (delta > 1e-9)
-        EXPECT_NEAR(energy, 0.5 * k * delta * delta, 0.1 * 0.5 * k * delta * delta)
-          << "d = " << d << (energy == 0.0 ? ": T2 was not searched" : "");
+        {
+          EXPECT_NEAR(energy, 0.5 * k * delta * delta, 0.1 * 0.5 * k * delta * delta)
+            << "d = " << d << (energy == 0.0 ? ": T2 was not searched" : "");
+        }
     }
 }

@@ -5,8 +5,10 @@ namespace rc_fdem::checkpoint
   /**
    * A graceful stop: SIGINT and SIGTERM only set a flag (all a signal handler may
    * safely do); the time loop looks at it on its history steps and then writes a
-   * checkpoint, the summary and the log before it exits. A second signal of the same
-   * kind ends the program at once (the default action), as without the handler.
+   * checkpoint, the summary and the log before it exits. A second signal more than 2 s
+   * after the first ends the program at once (the default action), as without the
+   * handler; one within 2 s is the same request delivered twice (`timeout`, batch
+   * schedulers and `kill -- -PGID` signal the process and then its process group).
    */
   void
   install_stop_handlers();

@@ -107,34 +107,40 @@ namespace rc_fdem::contact
       int    n;
     };
 
-    /** Keeps the part of `poly` where N_b of `q` is > 0 (Sutherland-Hodgman, strict). */
+    /**
+     * Writes into `out` the part of `in` where N_b of `q` is > 0 (Sutherland-Hodgman,
+     * strict). Into a second buffer rather than in place: copying the polygon back
+     * stalled on store forwarding and took a fifth of the pair's time (session 16).
+     */
     inline void
-    clip(Polygon &poly, const Barycentric &q, const int b)
+    clip(const Polygon &in, const double *g, Polygon &out); // g: N_b at in's vertices
+
+    inline void
+    clip(const Polygon &in, const Barycentric &q, const int b, Polygon &out)
     {
-      if (poly.n == 0)
-        return;
       double g[9];
-      bool   any_inside = false;
-      for (int v = 0; v < poly.n; ++v)
-        {
-          g[v]       = q(b, poly.x[v], poly.y[v]);
-          any_inside = any_inside || g[v] > 0.0;
-        }
-      if (!any_inside)
-        {
-          poly.n = 0;
-          return;
-        }
-      Polygon out;
+      for (int v = 0; v < in.n; ++v)
+        g[v] = q(b, in.x[v], in.y[v]);
+      clip(in, g, out);
+    }
+
+    inline void
+    clip(const Polygon &in, const double *g, Polygon &out)
+    {
       out.n = 0;
-      for (int v = 0; v < poly.n; ++v)
+      bool any_inside = false;
+      for (int v = 0; v < in.n; ++v)
+        any_inside = any_inside || g[v] > 0.0;
+      if (!any_inside)
+        return;
+      for (int v = 0; v < in.n; ++v)
         {
-          const int  w    = (v + 1) % poly.n;
+          const int  w    = v + 1 == in.n ? 0 : v + 1;
           const bool in_v = g[v] > 0.0, in_w = g[w] > 0.0;
           if (in_v)
             {
-              out.x[out.n] = poly.x[v];
-              out.y[out.n] = poly.y[v];
+              out.x[out.n] = in.x[v];
+              out.y[out.n] = in.y[v];
               ++out.n;
             }
           if (in_v != in_w)
@@ -143,24 +149,23 @@ namespace rc_fdem::contact
               // neighbours (shared corners) then give an empty overlap, not a sliver
               if (g[w] == 0.0)
                 {
-                  out.x[out.n] = poly.x[w];
-                  out.y[out.n] = poly.y[w];
+                  out.x[out.n] = in.x[w];
+                  out.y[out.n] = in.y[w];
                 }
               else if (g[v] == 0.0)
                 {
-                  out.x[out.n] = poly.x[v];
-                  out.y[out.n] = poly.y[v];
+                  out.x[out.n] = in.x[v];
+                  out.y[out.n] = in.y[v];
                 }
               else
                 {
                   const double s = g[v] / (g[v] - g[w]);
-                  out.x[out.n]   = poly.x[v] + s * (poly.x[w] - poly.x[v]);
-                  out.y[out.n]   = poly.y[v] + s * (poly.y[w] - poly.y[v]);
+                  out.x[out.n]   = in.x[v] + s * (in.x[w] - in.x[v]);
+                  out.y[out.n]   = in.y[v] + s * (in.y[w] - in.y[v]);
                 }
               ++out.n;
             }
         }
-      poly = out;
     }
 
     /** Unsigned area and first moments (\int x dA, \int y dA) of a polygon. */
@@ -170,7 +175,7 @@ namespace rc_fdem::contact
       double a2 = 0.0, sx = 0.0, sy = 0.0;
       for (int v = 0; v < poly.n; ++v)
         {
-          const int    w     = (v + 1) % poly.n;
+          const int    w     = v + 1 == poly.n ? 0 : v + 1;
           const double cross = poly.x[v] * poly.y[w] - poly.x[w] * poly.y[v];
           a2 += cross;
           sx += (poly.x[v] + poly.x[w]) * cross;
@@ -221,18 +226,29 @@ namespace rc_fdem::contact
       for (int a = 0; a < 3; ++a)
         fx[a] = fy[a] = 0.0;
       energy = area = mx = my = 0.0;
+      // Q's coordinates at P's corners and centroid, each found once (both terms use them)
+      double at_corner[3][3], at_centre[3]; // [b][corner]: N^Q_b
+      for (int b = 0; b < 3; ++b)
+        {
+          for (int v = 0; v < 3; ++v)
+            at_corner[b][v] = bq(b, p.x[v], p.y[v]);
+          at_centre[b] = bq(b, xc, yc);
+        }
 
       // Area term: P's own potential over P cap Q, sub-triangle by sub-triangle.
       for (int m = 0; m < 3; ++m)
         {
           const int j = (m + 1) % 3, k = (m + 2) % 3;
-          Polygon   poly;
-          poly.n = 3;
-          poly.x[0] = xc, poly.y[0] = yc;
-          poly.x[1] = p.x[j], poly.y[1] = p.y[j];
-          poly.x[2] = p.x[k], poly.y[2] = p.y[k];
-          for (int b = 0; b < 3; ++b)
-            clip(poly, bq, b);
+          Polygon   sub, once;
+          sub.n = 3;
+          sub.x[0] = xc, sub.y[0] = yc;
+          sub.x[1] = p.x[j], sub.y[1] = p.y[j];
+          sub.x[2] = p.x[k], sub.y[2] = p.y[k];
+          Polygon poly; // sub clipped by Q's three lines, through two buffers
+          const double g[3] = {at_centre[0], at_corner[0][j], at_corner[0][k]};
+          clip(sub, g, once);
+          clip(once, bq, 1, sub);
+          clip(sub, bq, 2, poly);
           if (poly.n < 3)
             continue;
           double s_area, s_mx, s_my;
@@ -264,10 +280,7 @@ namespace rc_fdem::contact
           const double nx = -ngx * inv_norm, ny = -ngy * inv_norm;
           double       n0[3], n1[3]; // N^Q at the edge's ends (t = 0 at corner j, t = 1 at k)
           for (int b = 0; b < 3; ++b)
-            {
-              n0[b] = bq(b, p.x[j], p.y[j]);
-              n1[b] = bq(b, p.x[k], p.y[k]);
-            }
+            n0[b] = at_corner[b][j], n1[b] = at_corner[b][k];
           double int_j = 0.0, int_k = 0.0; // \int phi_Q N_j ds, \int phi_Q N_k ds
           for (int m = 0; m < 3; ++m)       // sub-triangle m of Q: phi_Q = 3 N^Q_m
             {
