@@ -441,6 +441,23 @@ rc_app_test(performance.effect_costs_elastic performance check_effect_costs.cmak
             "-DABSENT=fracture|bars|contact|aggregate|settling")
 set_tests_properties(app.performance.effect_costs PROPERTIES PROCESSORS 2)
 
+# ------------------------------------------------------------------ energy ledger
+# summary.json's "energy", every term of the last history step by name: the terms add up to
+# the residual, each force pass's stored energy is its history.csv column of that step
+# (contact, bars and interlock; an impact sequence adds weight handling and settling).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME app.energy.named_terms
+           COMMAND /usr/bin/python3 ${RC_APP_SCRIPTS}/check_energy_summary.py $<TARGET_FILE:rc_fdem>
+                   ${RC_APP_SCENES}/rebar_determinism/scene.prm ${RC_APP_WORK}/energy.named_terms
+                   contact_energy_J=contact bar_stored_J=bars interlock_energy_J=aggregate)
+  add_test(NAME app.energy.named_terms_sequence
+           COMMAND /usr/bin/python3 ${RC_APP_SCRIPTS}/check_energy_summary.py $<TARGET_FILE:rc_fdem>
+                   ${RC_TWO_IMPACTS} ${RC_APP_WORK}/energy.named_terms_sequence contact_energy_J=contact)
+  set_tests_properties(app.energy.named_terms app.energy.named_terms_sequence PROPERTIES
+                       LABELS "energy" PROCESSORS 2 TIMEOUT 300)
+  set_tests_properties(app.energy.named_terms_sequence PROPERTIES LABELS "energy;sequence")
+endif()
+
 # ------------------------------------------------------------------ convergence
 # Mesh objectivity of the Toronto impact (issue 16, doc/mesh_convergence.md): the SS2a first
 # impact to 9 ms on the 35 and 25 mm unstructured meshes; the peak midspan deflection must

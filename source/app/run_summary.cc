@@ -119,6 +119,37 @@ namespace rc_fdem::app
       return out + "\n  ]";
     }
 
+    // the last history step's energy balance, J: every term by name, and the residual
+    std::string
+    energy_keys(const RunSummary &s)
+    {
+      if (!s.with_ledger)
+        return {};
+      const energy::EnergyLedger &l = s.ledger;
+      char                        buffer[1024];
+      std::snprintf(buffer, sizeof buffer,
+                    ",\n  \"energy\": {\n    \"time_s\": %.9e,\n    \"initial_J\": %.9e,\n"
+                    "    \"external_work_J\": %.9e,\n    \"weight_handling_J\": %.9e,\n"
+                    "    \"kinetic_J\": %.9e,\n    \"strain_J\": %.9e,\n    \"bond_J\": %.9e,\n"
+                    "    \"viscous_J\": %.9e,\n    \"fracture_J\": %.9e,\n    \"settling_J\": %.9e,\n"
+                    "    \"force_passes\": [",
+                    l.time, l.initial, l.external_work, l.weight_handling, l.kinetic, l.strain, l.bond,
+                    l.viscous, l.fracture, l.settling);
+      std::string out = buffer;
+      for (std::size_t i = 0; i < s.pass_energies.size(); ++i)
+        {
+          const auto &p = s.pass_energies[i];
+          std::snprintf(buffer, sizeof buffer,
+                        "%s\n      {\"name\": \"%s\", \"stored_J\": %.9e, \"dissipated_J\": %.9e}",
+                        i == 0 ? "" : ",", json_escaped(p.effect).c_str(), p.stored, p.dissipated);
+          out += buffer;
+        }
+      std::snprintf(buffer, sizeof buffer,
+                    "%s],\n    \"residual_J\": %.9e,\n    \"scale_J\": %.9e,\n"
+                    "    \"relative_residual\": %.6e\n  }",
+                    s.pass_energies.empty() ? "" : "\n    ", l.residual(), l.scale, l.relative_residual());
+      return out + buffer;
+    }
   } // namespace
 
   void
@@ -152,7 +183,8 @@ namespace rc_fdem::app
                   s.dt_critical, s.dt / s.dt_critical, s.dt_row_sum, s.n_threads, s.wall_time, rate,
                   s.max_relative_residual, s.final_relative_residual,
                   with_fracture ? fracture_keys(s).c_str() : "");
-    out << buffer << (s.stages.empty() ? "" : stage_keys(s.stages)) << effect_keys(s) << "\n}\n";
+    out << buffer << (s.stages.empty() ? "" : stage_keys(s.stages)) << energy_keys(s) << effect_keys(s)
+        << "\n}\n";
   }
 
   void

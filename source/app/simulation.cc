@@ -308,6 +308,15 @@ namespace rc_fdem::app
   }
 
   void
+  Simulation::record_energy(ActiveRun &run) const
+  {
+    // with_ledger: a history step of this process evaluated the ledger and the passes' terms
+    run.summary.ledger = run.ledger;
+    if (run.solver)
+      run.summary.pass_energies = run.solver->pass_energies();
+  }
+
+  void
   Simulation::integrate(ActiveRun &run)
   {
     using Clock = ActiveRun::Clock;
@@ -332,6 +341,7 @@ namespace rc_fdem::app
                 timed([&] { run.ledger = solver.step_with_energy(); });
                 if (sequence)
                   sequence->complete_ledger(run.ledger);
+                run.summary.with_ledger = true;
                 run.outputs->write_history(s, run.ledger);
                 run.summary.max_relative_residual =
                   std::max(run.summary.max_relative_residual, run.ledger.relative_residual());
@@ -427,6 +437,7 @@ namespace rc_fdem::app
     record_fracture(run);
     if (sequence) // the stages so far, the open one as "interrupted" (its state stays open)
       run.summary.stages = sequence->results_at_stop(solver, "interrupted", run.summary.wall_time);
+    record_energy(run);
     write_summary(folder.path() + "/summary.json", scene, run.summary, !the_model.fracture_groups.empty());
     // like a failed run, into '<dir>.failed': '<dir>' keeps the last finished result
     run.summary.output_folder   = folder.abandon();
@@ -462,6 +473,7 @@ namespace rc_fdem::app
         summary.stages = sequence->results();
       }
     record_fracture(run);
+    record_energy(run);
     write_summary(folder.path() + "/summary.json", scene, summary, !the_model.fracture_groups.empty());
     run.log.print(run_tail(run.ledger, summary, run.first_step, the_model, sequence.has_value(),
                            folder.final_path()));
@@ -494,6 +506,7 @@ namespace rc_fdem::app
       }
     try
       {
+        record_energy(run);
         write_summary(folder.path() + "/summary.json", scene, summary, !the_model.fracture_groups.empty(),
                       e.what());
         run.log.print(std::string("  run failed: ") + e.what());

@@ -354,10 +354,16 @@ namespace rc_fdem
     const double supports_work =
       constraint_work - dt * last_constraint_power + 0.5 * dt * (last_constraint_power - first_constraint_power);
     ledger.external_work = supports_work + gravity_work;
-    for (const ForcePass *pass : parts.force_passes)
+    last_pass_energies.resize(parts.force_passes.size());
+    for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
       {
-        ledger.other_stored += pass->stored_energy();
-        ledger.other_dissipated += pass->dissipated_energy();
+        const ForcePass &pass = *parts.force_passes[p];
+        auto            &term = last_pass_energies[p];
+        if (term.effect.empty())
+          term.effect = pass.effect_name();
+        term.stored = pass.stored_energy(), term.dissipated = pass.dissipated_energy();
+        ledger.other_stored += term.stored;
+        ledger.other_dissipated += term.dissipated;
       }
     // v(n) = (v(n - 1/2) + v(n + 1/2)) / 2; at n = 0 the start value itself
     const double weight_before = steps_done == 1 ? 1.0 : 0.5;

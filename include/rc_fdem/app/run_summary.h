@@ -44,6 +44,11 @@ namespace rc_fdem::app
     std::string   output_folder, checkpoint_file; // where the run's files and checkpoint are
     // wall time per effect over wall_time: set-up, the solver's effects, the loop's output
     EffectCosts   effect_costs;
+    // the energy balance of the last history step, each force pass's terms by name
+    // (written to summary.json once a history step was made)
+    bool                            with_ledger = false;
+    energy::EnergyLedger            ledger;
+    std::vector<energy::PassEnergy> pass_energies;
   };
 
   /**

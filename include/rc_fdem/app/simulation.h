@@ -98,6 +98,9 @@ namespace rc_fdem::app
     record_costs(ActiveRun &run, EffectCosts::Clock::time_point end) const;
     void
     record_fracture(ActiveRun &run) const;
+    /** The last history step's energy balance into the summary. */
+    void
+    record_energy(ActiveRun &run) const;
 
     const Scene            &scene;
     unsigned int            n_threads;

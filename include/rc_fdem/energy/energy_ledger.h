@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace rc_fdem::energy
 {
@@ -55,5 +56,15 @@ namespace rc_fdem::energy
                         kinetic + strain + bond + viscous + fracture + other_stored + other_dissipated + settling,
                         std::abs(external_work), std::abs(weight_handling)});
     }
+  };
+
+  /**
+   * One force pass's share of EnergyLedger::other_stored and other_dissipated, under its
+   * effect name (summary.json "energy" lists them; history.csv has each pass's own columns).
+   */
+  struct PassEnergy
+  {
+    std::string effect;
+    double      stored = 0.0, dissipated = 0.0; // J
   };
 } // namespace rc_fdem::energy

@@ -66,6 +66,13 @@ namespace rc_fdem
     energy::EnergyLedger
     step_with_energy();
 
+    /** Each force pass's terms of the ledger of the last step_with_energy(), in pass order. */
+    const std::vector<energy::PassEnergy> &
+    pass_energies() const
+    {
+      return last_pass_energies;
+    }
+
     double
     time() const
     {
@@ -167,6 +174,7 @@ namespace rc_fdem
     std::vector<unsigned int> n_fracture_blocks;
     std::vector<std::atomic<std::uint64_t>> fracture_block_range; // per group: untaken blocks, this step
     double fracture_recoverable = 0.0; // of the last energy pass, J
+    std::vector<energy::PassEnergy> last_pass_energies;
 
     // what each effect cost: indices into `costs`, and the clock reads of the parallel
     // region (made by thread 0: its share of each loop, the rest is waiting)
