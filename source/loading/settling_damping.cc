@@ -44,14 +44,20 @@ namespace rc_fdem::loading
     book_pending_work(state, dt);
     if (alpha <= 0.0)
       return;
+    const double *const mass = state.mass.data(), *const vx = state.vx.data(), *const vy = state.vy.data();
+    const double *const free_x = state.inverse_mass_x.data(), *const free_y = state.inverse_mass_y.data();
+    double *const       fx = last_fx.data(), *const fy = last_fy.data();
+    double *const       load_x = loads.fx.data(), *const load_y = loads.fy.data();
+    const double        a      = alpha;
+#pragma omp simd
     for (unsigned int i = 0; i < n; ++i)
       {
         // not on fixed or prescribed directions (inverse mass 0): a moving constraint's
         // reaction would book the force's work a second time
-        last_fx[i] = state.inverse_mass_x[i] > 0.0 ? -alpha * state.mass[i] * state.vx[i] : 0.0;
-        last_fy[i] = state.inverse_mass_y[i] > 0.0 ? -alpha * state.mass[i] * state.vy[i] : 0.0;
-        loads.fx[i] += last_fx[i];
-        loads.fy[i] += last_fy[i];
+        fx[i] = free_x[i] > 0.0 ? -a * mass[i] * vx[i] : 0.0;
+        fy[i] = free_y[i] > 0.0 ? -a * mass[i] * vy[i] : 0.0;
+        load_x[i] += fx[i];
+        load_y[i] += fy[i];
       }
     pending = true;
   }
@@ -61,10 +67,15 @@ namespace rc_fdem::loading
   {
     if (!pending)
       return;
-    // the last step's forces moved through v(n - 1/2) dt: the velocities now
-    double work = 0.0;
-    for (unsigned int i = 0; i < state.n_nodes(); ++i)
-      work += last_fx[i] * state.vx[i] + last_fy[i] * state.vy[i];
+    // the last step's forces moved through v(n - 1/2) dt: the velocities now (summed in
+    // the vector lanes: a fixed order, the same on any number of threads)
+    const unsigned int  n  = state.n_nodes();
+    const double *const fx = last_fx.data(), *const fy = last_fy.data();
+    const double *const vx = state.vx.data(), *const vy = state.vy.data();
+    double              work = 0.0;
+#pragma omp simd reduction(+ : work)
+    for (unsigned int i = 0; i < n; ++i)
+      work += fx[i] * vx[i] + fy[i] * vy[i];
     removed -= dt * work;
     pending = false;
   }
