@@ -432,6 +432,8 @@ def draw_time_curves(path, history, impacts, deflection_probe, drop_weight, stag
         if peaks is not None:
             title += (f": peaks (every step) {peaks['peak_midspan_displacement_mm']:.3g} mm, "
                       f"{peaks['peak_impact_force_kN']:.4g} kN")
+            if "peak_impact_force_load_cell_kN" in peaks:
+                title += f" ({peaks['peak_impact_force_load_cell_kN']:.4g} kN over a load-cell interval)"
         ax.set_title(title, fontsize=10)
         ax.grid(True, alpha=0.3)
         if lines:

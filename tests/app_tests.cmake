@@ -441,6 +441,19 @@ rc_app_test(performance.effect_costs_elastic performance check_effect_costs.cmak
             "-DABSENT=fracture|bars|contact|aggregate|settling")
 set_tests_properties(app.performance.effect_costs PROPERTIES PROCESSORS 2)
 
+# ------------------------------------------------------------------ load-cell peaks
+# Each impact's peak impact force and support reaction as the test's load cells saw them
+# (the largest mean over one 1/2400 s sampling interval) equal those recomputed from the
+# contact impulses of history.csv written at every step, in both stages of two_impacts.prm
+# to 12 ms (tests/scripts/check_load_cell_peaks.py).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME app.sequence.load_cell_peaks
+           COMMAND /usr/bin/python3 ${RC_APP_SCRIPTS}/check_load_cell_peaks.py $<TARGET_FILE:rc_fdem>
+                   ${RC_TWO_IMPACTS} ${RC_APP_WORK}/sequence.load_cell_peaks 0.012)
+  set_tests_properties(app.sequence.load_cell_peaks PROPERTIES LABELS "sequence;contact"
+                       PROCESSORS 2 TIMEOUT 300)
+endif()
+
 # ------------------------------------------------------------------ energy ledger
 # summary.json's "energy", every term of the last history step by name: the terms add up to
 # the residual, each force pass's stored energy is its history.csv column of that step

@@ -113,10 +113,4 @@ namespace rc_fdem::app
 
     return setup;
   }
-
-  void
-  add_contact_pass(contact::ContactSetup setup, Model &model)
-  {
-    model.force_passes.push_back(std::make_unique<contact::ContactPass>(std::move(setup)));
-  }
 } // namespace rc_fdem::app

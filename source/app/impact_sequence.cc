@@ -18,7 +18,7 @@ namespace rc_fdem::app
 
     // A list of stage records in a checkpoint: their numbers as one array each of
     // reals and counts (a fixed number per stage), the end reasons one per line.
-    constexpr unsigned int reals_per_stage = 12, counts_per_stage = 4;
+    constexpr unsigned int reals_per_stage = 14, counts_per_stage = 4;
 
     void
     write_stages(checkpoint::CheckpointWriter &file, const std::string &prefix,
@@ -33,7 +33,8 @@ namespace rc_fdem::app
                                      r.peak_midspan_displacement, r.time_of_peak,
                                      r.residual_midspan_displacement, r.peak_impact_force,
                                      r.peak_support_reaction, r.energy_residual, r.settling_energy,
-                                     r.wall_time});
+                                     r.wall_time, r.peak_impact_force_load_cell,
+                                     r.peak_support_reaction_load_cell});
           counts.insert(counts.end(), {r.start_step, r.end_step, r.broken_joints, r.yielded_bars});
           reasons += r.end_reason + '\n';
         }
@@ -61,7 +62,8 @@ namespace rc_fdem::app
           r.peak_midspan_displacement = a[4], r.time_of_peak = a[5];
           r.residual_midspan_displacement = a[6], r.peak_impact_force = a[7];
           r.peak_support_reaction = a[8], r.energy_residual = a[9], r.settling_energy = a[10];
-          r.wall_time = a[11];
+          r.wall_time = a[11], r.peak_impact_force_load_cell = a[12];
+          r.peak_support_reaction_load_cell = a[13];
           const unsigned long *c = &counts[counts_per_stage * k];
           r.start_step = c[0], r.end_step = c[1];
           r.broken_joints = static_cast<unsigned int>(c[2]), r.yielded_bars = static_cast<unsigned int>(c[3]);
@@ -104,8 +106,40 @@ namespace rc_fdem::app
     // a scene without other force passes has no load buffer yet
     if (model.loads.fx.size() != model.state.n_nodes())
       model.loads.resize(model.state.n_nodes());
+    window_steps = std::max(1L, std::lround(load_cell_interval / dt));
+    impulse_ring.assign(window_steps * (1 + support_bodies.size()), 0.0);
     place_weight(0, true);
     start_stage(nullptr, 0.0);
+  }
+
+  void
+  ImpactSequence::current_impulses(std::vector<double> &impulses) const
+  {
+    // as the forces: downward on the plate, upward on the supports
+    impulses.assign(1 + support_bodies.size(), 0.0);
+    if (!contact)
+      return;
+    double ix, iy;
+    contact->impulse_between(input.drop_weight, input.plate, ix, iy);
+    impulses[0] = -iy;
+    for (unsigned int s = 0; s < support_bodies.size(); ++s)
+      for (unsigned int b = 0; b < scene.bodies.size(); ++b)
+        if (b != support_bodies[s])
+          {
+            contact->impulse_between(b, support_bodies[s], ix, iy);
+            impulses[1 + s] -= iy;
+          }
+  }
+
+  void
+  ImpactSequence::fill_impulse_ring()
+  {
+    // a stage's first interval is measured from its start (the weight above the plate)
+    std::vector<double> now;
+    current_impulses(now);
+    for (unsigned int k = 0; k < window_steps; ++k)
+      std::copy(now.begin(), now.end(), impulse_ring.begin() + k * now.size());
+    ring_position = 0;
   }
 
   void
@@ -231,6 +265,7 @@ namespace rc_fdem::app
     rest_since             = -1.0;
     settling_at_start      = settling.removed_energy();
     wall_at_start          = wall_time;
+    fill_impulse_ring();
   }
 
   void
@@ -312,6 +347,20 @@ namespace rc_fdem::app
           }
       }
     open.peak_impact_force = std::max(open.peak_impact_force, impact_force);
+    if (contact)
+      {
+        // the means over the last load-cell interval: (I(t) - I(t - interval)) / interval
+        std::vector<double> now;
+        current_impulses(now);
+        double *const oldest = &impulse_ring[ring_position * now.size()];
+        const double  span   = window_steps * dt;
+        open.peak_impact_force_load_cell = std::max(open.peak_impact_force_load_cell, (now[0] - oldest[0]) / span);
+        for (unsigned int s = 1; s < now.size(); ++s)
+          open.peak_support_reaction_load_cell =
+            std::max(open.peak_support_reaction_load_cell, (now[s] - oldest[s]) / span);
+        std::copy(now.begin(), now.end(), oldest);
+        ring_position = ring_position + 1 == window_steps ? 0 : ring_position + 1;
+      }
 
     const ImpactStageInput &in = input.stages[stage];
     if (phase == Phase::settling)
@@ -402,6 +451,8 @@ namespace rc_fdem::app
     out.write("weight/inverse_mass_y", inverse_y);
     write_stages(file, prefix + "/open", {open});
     write_stages(file, prefix + "/finished", finished);
+    out.write("impulse_ring", impulse_ring);
+    out.write("ring_position", ring_position);
     settling.save(file, prefix + "/settling");
   }
 
@@ -450,6 +501,11 @@ namespace rc_fdem::app
     if (finished.size() > n_stages || (!done && finished.size() != stage))
       throw CheckpointError("its impact-sequence state is damaged (" + std::to_string(finished.size()) +
                             " finished stages at stage " + std::to_string(stage + 1) + ")");
+    in.read_sized("impulse_ring", impulse_ring, impulse_ring.size());
+    ring_position = in.read_value<unsigned int>("ring_position");
+    if (ring_position >= window_steps)
+      throw CheckpointError("its impact-sequence state is damaged (load-cell window position " +
+                            std::to_string(ring_position) + " of " + std::to_string(window_steps) + ")");
     settling.load(file, prefix + "/settling");
   }
 
@@ -459,12 +515,14 @@ namespace rc_fdem::app
     char buffer[512];
     std::snprintf(buffer, sizeof buffer,
                   "  impact %u (%.0f kg) ended at t = %.4g s (%s): peak midspan deflection %.2f mm "
-                  "at %.2f ms, residual %.2f mm, impact force %.0f kN, support reaction %.0f kN, "
-                  "%u broken joints, %u yielded bar elements and joints, residual %.2e, settling %.1f J",
+                  "at %.2f ms, residual %.2f mm, impact force %.0f kN (%.0f kN over a load-cell "
+                  "interval), support reaction %.0f kN (%.0f kN), %u broken joints, %u yielded bar "
+                  "elements and joints, residual %.2e, settling %.1f J",
                   k + 1, r.drop_mass, r.end_time, r.end_reason.c_str(), 1e3 * r.peak_midspan_displacement,
                   1e3 * r.time_of_peak, 1e3 * r.residual_midspan_displacement, 1e-3 * r.peak_impact_force,
-                  1e-3 * r.peak_support_reaction, r.broken_joints, r.yielded_bars, r.energy_residual,
-                  r.settling_energy);
+                  1e-3 * r.peak_impact_force_load_cell, 1e-3 * r.peak_support_reaction,
+                  1e-3 * r.peak_support_reaction_load_cell, r.broken_joints, r.yielded_bars,
+                  r.energy_residual, r.settling_energy);
     return buffer;
   }
 } // namespace rc_fdem::app

@@ -1,10 +1,8 @@
 #include <rc_fdem/app/body_overlap.h>
-#include <rc_fdem/app/build_contact.h>
-#include <rc_fdem/app/build_reinforcement.h>
+#include <rc_fdem/app/force_pass_effects.h>
 #include <rc_fdem/app/model.h>
 #include <rc_fdem/bulk/element_damping.h>
 #include <rc_fdem/bulk/shape_gradients.h>
-#include <rc_fdem/joints/aggregate_interlock_pass.h>
 #include <rc_fdem/base/input_error.h>
 
 #include <deal.II/base/function_parser.h>
@@ -240,19 +238,6 @@ namespace rc_fdem::app
         }
     }
 
-    /** The interlock pass, if any fracturing material asks for it; after the groups exist. */
-    void
-    add_interlock_pass(Model &model)
-    {
-      for (const auto &g : model.fracture_groups)
-        if (g.aggregate_interlock)
-          {
-            model.force_passes.push_back(
-              std::make_unique<joints::AggregateInterlockPass>(model.mesh.n_triangles));
-            return;
-          }
-    }
-
     /**
      * A nearest-vertex selector takes the nearest vertex however far it is: a point
      * farther from it than the size of the triangle there lies outside the bodies
@@ -379,23 +364,23 @@ namespace rc_fdem::app
     model.gravity   = scene.gravity;
     model.gravity_x = scene.gravity ? scene.gravity_x : 0.0;
     model.gravity_y = scene.gravity ? scene.gravity_y : 0.0;
-    // force passes (bars, then contact): each adds its stiffness for dt_critical
-    std::vector<RankOneStiffness> bar_stiffness;
-    if (auto bars = build_reinforcement(scene, model, bar_stiffness))
-      model.rebar = bars.get(), model.force_passes.push_back(std::move(bars));
-    std::vector<double> contact_stiffness; // N/m per node; empty: none
-    auto contact = plan_contact(scene, model, contact_stiffness, n_threads);
+    // the force passes the scene asks for (force_pass_effects.h), each adding its
+    // stiffness for dt_critical, built once the fracture groups exist
+    std::vector<std::unique_ptr<ForcePassBuilder>> planned;
+    ForcePassStiffness                             stiffness;
+    for (const ForcePassEffect &effect : force_pass_effects())
+      if (auto builder = effect.plan(scene, model, n_threads))
+        builder->add_stiffness(stiffness), planned.push_back(std::move(builder));
     model.critical = critical_time_step(model.triangles, model.joints,
                                         model.bond_law.normal_stiffness,
                                         model.bond_law.tangential_stiffness, model.state,
                                         model.mesh.reference_x, model.mesh.reference_y,
-                                        contact_stiffness.empty() ? nullptr : &contact_stiffness,
-                                        bar_stiffness.empty() ? nullptr : &bar_stiffness, n_threads);
+                                        stiffness.per_node.empty() ? nullptr : &stiffness.per_node,
+                                        stiffness.rank_one.empty() ? nullptr : &stiffness.rank_one, n_threads);
     // after dt_critical, which takes every joint's initial (penalty) stiffness
     build_fracture_groups(scene, model);
-    if (contact)
-      add_contact_pass(std::move(*contact), model);
-    add_interlock_pass(model);
+    for (auto &builder : planned)
+      model.force_passes.push_back(builder->build(model));
     if (!model.force_passes.empty())
       model.loads.resize(model.mesh.n_nodes());
     return model;

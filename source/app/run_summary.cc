@@ -79,6 +79,9 @@ namespace rc_fdem::app
                         "      \"residual_midspan_displacement_mm\": %.9e,\n"
                         "      \"peak_impact_force_kN\": %.9e,\n"
                         "      \"peak_support_reaction_kN\": %.9e,\n"
+                        "      \"load_cell_interval_s\": %.9e,\n"
+                        "      \"peak_impact_force_load_cell_kN\": %.9e,\n"
+                        "      \"peak_support_reaction_load_cell_kN\": %.9e,\n"
                         "      \"broken_joints\": %u,\n"
                         "      \"yielded_bars\": %u,\n"
                         "      \"energy_residual\": %.6e,\n"
@@ -89,7 +92,9 @@ namespace rc_fdem::app
                         r.end_step, r.end_reason.c_str(), r.weight_lifted_at,
                         1e3 * r.peak_midspan_displacement, 1e3 * r.time_of_peak,
                         1e3 * r.residual_midspan_displacement, 1e-3 * r.peak_impact_force,
-                        1e-3 * r.peak_support_reaction, r.broken_joints, r.yielded_bars,
+                        1e-3 * r.peak_support_reaction, ImpactSequence::load_cell_interval,
+                        1e-3 * r.peak_impact_force_load_cell, 1e-3 * r.peak_support_reaction_load_cell,
+                        r.broken_joints, r.yielded_bars,
                         r.energy_residual, r.settling_energy, r.wall_time);
           out += buffer;
         }

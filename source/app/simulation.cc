@@ -209,14 +209,11 @@ namespace rc_fdem::app
   Simulation::make_solver(ActiveRun &run)
   {
     Model                   &m = the_model;
-    // The loads are summed in this order: contact and interlock, then the bars, then
-    // the settling damping (the order since session 8; another order moves the last bits).
+    // The loads are summed in the order of the effects' table (force_pass_effects.h:
+    // contact, interlock, bars), then the settling damping; another order moves the last bits.
     std::vector<ForcePass *> passes;
     for (auto &p : m.force_passes)
-      if (p.get() != m.rebar)
-        passes.push_back(p.get());
-    if (m.rebar)
-      passes.push_back(m.rebar);
+      passes.push_back(p.get());
     if (sequence)
       passes.push_back(sequence->settling_pass());
     if (sequence)

@@ -11,7 +11,8 @@ set(RC_SUMMARY_KEYS triangles joints steps end_time_s dt_s dt_critical_s dt_over
 # and, in scenes with impacts, those of each stage (all but its wall time)
 set(RC_STAGE_KEYS stage drop_mass_kg start_time_s end_time_s start_step end_step end_reason
     weight_lifted_at_s peak_midspan_displacement_mm time_of_peak_ms
-    residual_midspan_displacement_mm peak_impact_force_kN peak_support_reaction_kN broken_joints
+    residual_midspan_displacement_mm peak_impact_force_kN peak_support_reaction_kN
+    load_cell_interval_s peak_impact_force_load_cell_kN peak_support_reaction_load_cell_kN broken_joints
     yielded_bars energy_residual settling_energy_J)
 
 function(rc_summary_keys in out)

@@ -18,8 +18,4 @@ namespace rc_fdem::app
   std::optional<contact::ContactSetup>
   plan_contact(const Scene &scene, const Model &model, std::vector<double> &extra_stiffness,
                unsigned int n_threads);
-
-  /** Adds the contact pass of a plan; call once the model's fracture groups exist. */
-  void
-  add_contact_pass(contact::ContactSetup setup, Model &model);
 } // namespace rc_fdem::app

@@ -34,6 +34,10 @@ namespace rc_fdem::app
     double       residual_midspan_displacement = 0.0; // m, downward positive, at the end
     double       peak_impact_force = 0.0;    // N, drop-weight on plate, downward positive
     double       peak_support_reaction = 0.0; // N, the largest of the supports' upward reactions
+    // the same two as the test's load cells saw them: the largest mean over one of their
+    // sampling intervals (ImpactSequence::load_cell_interval), from the exact impulses
+    double       peak_impact_force_load_cell = 0.0;     // N
+    double       peak_support_reaction_load_cell = 0.0; // N
     unsigned int broken_joints = 0;          // of the beam, at the end (all stages so far)
     unsigned int yielded_bars  = 0;          // bar elements and bar joints yielded (or ruptured), at the end
     double       energy_residual = 0.0;      // largest relative residual during the stage
@@ -141,6 +145,13 @@ namespace rc_fdem::app
     std::string
     report(const StageResult &r, unsigned int k) const;
 
+    /**
+     * The sampling interval of the Toronto tests' load cells (about 2 400 Hz, per the
+     * secondary source of shared/data/saatci2009), s: the forces' peaks are also given
+     * as the largest mean over this long, as those cells measured them.
+     */
+    static constexpr double load_cell_interval = 1.0 / 2400.0;
+
   private:
     enum class Phase
     {
@@ -187,5 +198,15 @@ namespace rc_fdem::app
     double       last_wall_time = 0.0; // of the last after_step(), for the open stage's wall time
     StageResult  open;
     std::vector<StageResult> finished;
+
+    // the impulses of the last window_steps steps (load_cell_interval / dt), per step: the
+    // weight's on the plate, then each support's reaction; oldest at ring_position
+    unsigned int        window_steps = 1;
+    std::vector<double> impulse_ring;
+    unsigned int        ring_position = 0;
+    void
+    current_impulses(std::vector<double> &impulses) const;
+    void
+    fill_impulse_ring();
   };
 } // namespace rc_fdem::app

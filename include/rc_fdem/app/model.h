@@ -36,7 +36,8 @@ namespace rc_fdem::app
     NodalState             state;
     std::vector<loading::Constraint> constraints;
     std::vector<output::Probe>       probes;
-    // effects that add nodal forces (contact, bars), in a fixed order; empty: none run
+    // effects that add nodal forces, in the order of force_pass_effects() (the order
+    // their loads are summed in); empty: none run
     std::vector<std::unique_ptr<ForcePass>> force_passes;
     NodalLoads                              loads; // sized only when there are passes
     rebar::RebarPass *rebar = nullptr; // the bars' pass among force_passes, for output; none: nullptr
