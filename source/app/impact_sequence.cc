@@ -350,7 +350,7 @@ namespace rc_fdem::app
     if (contact)
       {
         // the means over the last load-cell interval: (I(t) - I(t - interval)) / interval
-        std::vector<double> now;
+        std::vector<double> &now = impulses_now;
         current_impulses(now);
         double *const oldest = &impulse_ring[ring_position * now.size()];
         const double  span   = window_steps * dt;

@@ -204,6 +204,7 @@ namespace rc_fdem::app
     unsigned int        window_steps = 1;
     std::vector<double> impulse_ring;
     unsigned int        ring_position = 0;
+    std::vector<double> impulses_now; // scratch of after_step()
     void
     current_impulses(std::vector<double> &impulses) const;
     void
