@@ -6,11 +6,22 @@ namespace rc_fdem::loading
   double
   kinetic_energy(const NodalState &state, const bool free_directions_only)
   {
-    double energy = 0.0;
-    for (unsigned int i = 0; i < state.n_nodes(); ++i)
-      energy += 0.5 * state.mass[i] *
-                ((!free_directions_only || state.inverse_mass_x[i] > 0.0 ? state.vx[i] * state.vx[i] : 0.0) +
-                 (!free_directions_only || state.inverse_mass_y[i] > 0.0 ? state.vy[i] * state.vy[i] : 0.0));
+    // summed in the vector lanes: a fixed order, the same on any number of threads (the
+    // rest criterion asks for it at every step while the midspan is slow)
+    const unsigned int  n    = state.n_nodes();
+    const double *const mass = state.mass.data(), *const vx = state.vx.data(), *const vy = state.vy.data();
+    double              energy = 0.0;
+    if (!free_directions_only)
+      {
+#pragma omp simd reduction(+ : energy)
+        for (unsigned int i = 0; i < n; ++i)
+          energy += 0.5 * mass[i] * (vx[i] * vx[i] + vy[i] * vy[i]);
+        return energy;
+      }
+    const double *const free_x = state.inverse_mass_x.data(), *const free_y = state.inverse_mass_y.data();
+#pragma omp simd reduction(+ : energy)
+    for (unsigned int i = 0; i < n; ++i)
+      energy += 0.5 * mass[i] * ((free_x[i] > 0.0 ? vx[i] * vx[i] : 0.0) + (free_y[i] > 0.0 ? vy[i] * vy[i] : 0.0));
     return energy;
   }
 
