@@ -79,7 +79,6 @@ namespace rc_fdem::app
     , model(model)
     , dt(dt)
     , input(scene.impacts)
-    , settling(model.state.n_nodes())
   {
     for (const auto &p : model.force_passes)
       if (const auto *c = dynamic_cast<const contact::ContactPass *>(p.get()))
@@ -103,9 +102,6 @@ namespace rc_fdem::app
         weight_base_mass.push_back(model.state.mass[i]);
         base_mass += model.state.mass[i];
       }
-    // a scene without other force passes has no load buffer yet
-    if (model.loads.fx.size() != model.state.n_nodes())
-      model.loads.resize(model.state.n_nodes());
     window_steps = std::max(1L, std::lround(load_cell_interval / dt));
     impulse_ring.assign(window_steps * (1 + support_bodies.size()), 0.0);
     place_weight(0, true);
@@ -273,7 +269,6 @@ namespace rc_fdem::app
   {
     if (phase == Phase::impact) // still on the plate: lifted now
       lift_weight(solver);
-    settling.book_pending_work(model.state, dt); // the stage's settling work, all of it
     open = open_stage_ending_now(solver, reason, wall_time);
     settling.switch_off();
     finished.push_back(open);
@@ -324,6 +319,8 @@ namespace rc_fdem::app
     last_wall_time = wall_time;
     if (done)
       return true;
+    // what the viscous settling took in this step (0 where it was off)
+    settling.book_viscous_work(solver.mass_damping_work());
     const double t = solver.time();
     // samples of this step: the forces were those of x(n), the probe is at x(n + 1)
     if (const double down = -midspan_displacement(); down > open.peak_midspan_displacement)
@@ -380,8 +377,13 @@ namespace rc_fdem::app
         // tested at every step, not on history rows only: the output must not move the
         // end of a stage (and so the state the next impact meets); the kinetic energy
         // (of v(n + 1/2), a pass over the nodes) only once the midspan is slow
+        const auto kinetic_energy = [&] {
+          // summed by the triangle pass where the viscous settling ran in it
+          const auto &summed = solver.kinetic_energy_after_damped_step();
+          return summed ? *summed : loading::kinetic_energy(model.state, false);
+        };
         const bool calm = std::abs(midspan_velocity()) < in.rest_midspan_velocity &&
-                          loading::kinetic_energy(model.state, false) < in.rest_kinetic_energy;
+                          kinetic_energy() < in.rest_kinetic_energy;
         if (!calm)
           rest_since = -1.0;
         else if (rest_since < 0.0)

@@ -210,17 +210,17 @@ namespace rc_fdem::app
   {
     Model                   &m = the_model;
     // The loads are summed in the order of the effects' table (force_pass_effects.h:
-    // contact, interlock, bars), then the settling damping; another order moves the last bits.
+    // contact, interlock, bars), then the settling damping (in the triangle pass); another
+    // order moves the last bits.
     std::vector<ForcePass *> passes;
     for (auto &p : m.force_passes)
       passes.push_back(p.get());
     if (sequence)
-      passes.push_back(sequence->settling_pass());
-    if (sequence)
       run.extra_state.push_back({ImpactSequence::checkpoint_name, &*sequence});
     run.solver.emplace(SolverParts{m.triangles, m.joints, m.bond_law, m.slots, m.state, m.constraints,
                                    m.mesh.reference_x, m.mesh.reference_y, m.damping, m.gravity,
-                                   m.gravity_x, m.gravity_y, &m.fracture_groups, passes, &m.loads},
+                                   m.gravity_x, m.gravity_y, &m.fracture_groups, passes, &m.loads,
+                                   sequence ? sequence->settling_rate() : nullptr},
                        dt, n_threads);
     run.summary.n_threads = run.solver->n_threads();
     if (restart)

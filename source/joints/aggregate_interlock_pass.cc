@@ -91,12 +91,22 @@ namespace rc_fdem::joints
   AggregateInterlockPass::add_forces(const NodalState &state, NodalLoads &loads, const double /*time*/,
                                      const double /*dt*/, const bool /*with_energy*/)
   {
+    constexpr unsigned int prefetch_distance = 8;
     const double *const x = state.x.data();
     const double *const y = state.y.data();
     bool         any_separated = false;
     stored = 0.0;
-    for (unsigned int i = 0; i < node_a0.size(); ++i)
+    const unsigned int n_joints = node_a0.size();
+    for (unsigned int i = 0; i < n_joints; ++i)
       {
+        // The nodes are scattered over the beam and the other thread moved half of them
+        // last step: fetch a few joints ahead, so that the misses overlap.
+        if (const unsigned int k = i + prefetch_distance; k < n_joints)
+          for (const unsigned int v : {node_a0[k], node_a1[k], node_b0[k], node_b1[k]})
+            {
+              __builtin_prefetch(x + v), __builtin_prefetch(y + v);
+              __builtin_prefetch(loads.fx.data() + v, 1), __builtin_prefetch(loads.fy.data() + v, 1);
+            }
         const AggregateInterlockParameters &law = (*fracture_groups)[group[i]].interlock;
         const unsigned int a0 = node_a0[i], a1 = node_a1[i], b0 = node_b0[i], b1 = node_b1[i];
         const JointGeometry j = joint_geometry(x, y, a0, a1, b0, b1);

@@ -25,11 +25,6 @@ namespace rc_fdem::loading
     return energy;
   }
 
-  SettlingDamping::SettlingDamping(const unsigned int n_nodes)
-    : last_fx(n_nodes, 0.0)
-    , last_fy(n_nodes, 0.0)
-  {}
-
   void
   SettlingDamping::switch_on_viscous(const double a)
   {
@@ -46,49 +41,6 @@ namespace rc_fdem::loading
   SettlingDamping::switch_off()
   {
     alpha = 0.0, kinetic = false;
-  }
-
-  void
-  SettlingDamping::add_forces(const NodalState &state, NodalLoads &loads, double, const double dt, bool)
-  {
-    const unsigned int n = state.n_nodes();
-    book_pending_work(state, dt);
-    if (alpha <= 0.0)
-      return;
-    const double *const mass = state.mass.data(), *const vx = state.vx.data(), *const vy = state.vy.data();
-    const double *const free_x = state.inverse_mass_x.data(), *const free_y = state.inverse_mass_y.data();
-    double *const       fx = last_fx.data(), *const fy = last_fy.data();
-    double *const       load_x = loads.fx.data(), *const load_y = loads.fy.data();
-    const double        a      = alpha;
-#pragma omp simd
-    for (unsigned int i = 0; i < n; ++i)
-      {
-        // not on fixed or prescribed directions (inverse mass 0): a moving constraint's
-        // reaction would book the force's work a second time
-        fx[i] = free_x[i] > 0.0 ? -a * mass[i] * vx[i] : 0.0;
-        fy[i] = free_y[i] > 0.0 ? -a * mass[i] * vy[i] : 0.0;
-        load_x[i] += fx[i];
-        load_y[i] += fy[i];
-      }
-    pending = true;
-  }
-
-  void
-  SettlingDamping::book_pending_work(const NodalState &state, const double dt)
-  {
-    if (!pending)
-      return;
-    // the last step's forces moved through v(n - 1/2) dt: the velocities now (summed in
-    // the vector lanes: a fixed order, the same on any number of threads)
-    const unsigned int  n  = state.n_nodes();
-    const double *const fx = last_fx.data(), *const fy = last_fy.data();
-    const double *const vx = state.vx.data(), *const vy = state.vy.data();
-    double              work = 0.0;
-#pragma omp simd reduction(+ : work)
-    for (unsigned int i = 0; i < n; ++i)
-      work += fx[i] * vx[i] + fy[i] * vy[i];
-    removed -= dt * work;
-    pending = false;
   }
 
   bool
@@ -127,9 +79,6 @@ namespace rc_fdem::loading
     out.write("alpha", alpha);
     out.write("kinetic", static_cast<unsigned int>(kinetic));
     out.write("last_kinetic_energy", last_kinetic_energy);
-    out.write("pending", static_cast<unsigned int>(pending));
-    out.write("last_fx", last_fx);
-    out.write("last_fy", last_fy);
     out.write("removed", removed);
   }
 
@@ -140,9 +89,6 @@ namespace rc_fdem::loading
     alpha   = in.read_value<double>("alpha");
     kinetic             = in.read_value<unsigned int>("kinetic") != 0;
     last_kinetic_energy = in.read_value<double>("last_kinetic_energy");
-    pending = in.read_value<unsigned int>("pending") != 0;
-    in.read_sized("last_fx", last_fx, last_fx.size());
-    in.read_sized("last_fy", last_fy, last_fy.size());
-    removed = in.read_value<double>("removed");
+    removed             = in.read_value<double>("removed");
   }
 } // namespace rc_fdem::loading

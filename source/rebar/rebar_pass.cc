@@ -46,6 +46,13 @@ namespace rc_fdem::rebar
   {
     const double *x  = state.x.data(), *y = state.y.data();
     double       *fx = loads.fx.data(), *fy = loads.fy.data();
+    // The bars' nodes lie along the beam, and the other thread moved half of them in the
+    // last step: fetching a few elements ahead lets those misses overlap.
+    constexpr unsigned int prefetch_distance = 8;
+    const auto fetch_node = [&](const unsigned int v) {
+      __builtin_prefetch(x + v), __builtin_prefetch(y + v);
+      __builtin_prefetch(fx + v, 1), __builtin_prefetch(fy + v, 1);
+    };
 
     // Bar elements: stretch of the parent triangle along the bar, N = A sigma(l/L - 1),
     // nodal forces -N c_a u = -dW/dx_a with W the bar's energy at frozen plastic state.
@@ -54,6 +61,9 @@ namespace rc_fdem::rebar
     unsigned int yielded = 0, ruptured = 0;
     for (unsigned int e = 0; e < E.n; ++e)
       {
+        if (const unsigned int k = e + prefetch_distance; k < E.n)
+          for (const unsigned int v : {E.node[0][k], E.node[1][k], E.node[2][k]})
+            fetch_node(v);
         const unsigned int n0 = E.node[0][e], n1 = E.node[1][e], n2 = E.node[2][e];
         const double c0 = E.weight_change[0][e], c1 = E.weight_change[1][e], c2 = E.weight_change[2][e];
         const double lx = c0 * x[n0] + c1 * x[n1] + c2 * x[n2];
@@ -86,6 +96,9 @@ namespace rc_fdem::rebar
     unsigned int open = 0, broken = 0, joints_yielded = 0;
     for (unsigned int j = 0; j < J.n; ++j)
       {
+        if (const unsigned int k = j + prefetch_distance; k < J.n)
+          for (unsigned int c = 0; c < 3; ++c)
+            fetch_node(J.node_a[c][k]), fetch_node(J.node_b[c][k]);
         double ax = 0.0, ay = 0.0, bx = 0.0, by = 0.0;
         for (unsigned int k = 0; k < 3; ++k)
           {

@@ -9,8 +9,8 @@ namespace rc_fdem
 {
   namespace
   {
-    using Kernel = double (*)(unsigned int, unsigned int, const bulk::TriangleSet &,
-                              const joints::EdgeForceSlots &, const bulk::StepInput &, NodalState &);
+    using Kernel = bulk::StepSums (*)(unsigned int, unsigned int, const bulk::TriangleSet &,
+                                      const joints::EdgeForceSlots &, const bulk::StepInput &, NodalState &);
 
     // The kernel instance for what the scene contains, chosen once.
     template <bool... chosen>
@@ -53,12 +53,14 @@ namespace rc_fdem
       for (ForcePass *pass : parts.force_passes)
         pass->attach_fracture_groups(*parts.fracture_groups);
     const bool with_loads = !parts.force_passes.empty();
-    kernel = select_kernel(parts.damping, parts.gravity, with_joints, with_loads);
+    kernel = select_kernel(parts.damping, parts.gravity, with_joints, with_loads, false);
+    if (parts.mass_damping_rate)
+      mass_damped_kernel = select_kernel(parts.damping, parts.gravity, with_joints, with_loads, true);
     if (with_loads)
       step_input.load_x = parts.loads->fx.data(), step_input.load_y = parts.loads->fy.data();
     n_triangle_blocks = n_blocks(parts.triangles.n_triangles, block_size);
     n_joint_blocks    = n_blocks(parts.joints.n_joints, block_size);
-    block_viscous_power.assign(n_triangle_blocks, 0.0);
+    block_sums.assign(n_triangle_blocks, bulk::StepSums{});
     for (const auto &c : parts.constraints)
       if (c.moves())
         moving_constraints.push_back(&c);
@@ -80,6 +82,7 @@ namespace rc_fdem
     std::string triangles = "triangles (elastic";
     triangles += parts.damping ? ", viscous damping" : "";
     triangles += parts.gravity ? ", gravity" : "";
+    triangles += parts.mass_damping_rate ? ", settling damping" : "";
     triangle_cost = costs.add(triangles + ")");
     if (parts.joints.n_joints > 0)
       elastic_joint_cost = costs.add("elastic bond joints");
@@ -134,13 +137,19 @@ namespace rc_fdem
         clock = costs.charge_since(pass_cost[p], clock);
       }
     if (!passes_beside_joint_blocks)
-      for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
-        {
-          parts.force_passes[p]->add_forces(parts.state, *parts.loads, current_time, dt, with_energy);
-          clock = costs.charge_since(pass_cost[p], clock);
-        }
+      {
+        clear_loads();
+        for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
+          {
+            parts.force_passes[p]->add_forces(parts.state, *parts.loads, current_time, dt, with_energy);
+            clock = costs.charge_since(pass_cost[p], clock);
+          }
+      }
     // the scene's velocities are v(0): the first kick is half a step
     step_input.kick_fraction = steps_done == 0 ? 0.5 : 1.0;
+    // the mass damping of this step, as its owner set it between steps
+    step_input.mass_damping_rate = parts.mass_damping_rate ? *parts.mass_damping_rate : 0.0;
+    const TriangleKernel step_kernel = step_input.mass_damping_rate > 0.0 ? mass_damped_kernel : kernel;
     const unsigned int n_effects = costs.names().size();
     for (unsigned int g = 0; g < n_groups; ++g)
       fracture_block_range[g].store(n_fracture_blocks[g], std::memory_order_relaxed); // [0, n)
@@ -161,6 +170,8 @@ namespace rc_fdem
       // their order, while the others take joint blocks. Every block writes its own
       // slots and result, summed in block order: the same bits whoever runs which block.
       const bool first_thread = omp_get_thread_num() == 0;
+      if (passes_beside_joint_blocks && first_thread && !parts.force_passes.empty())
+        clear_loads(), charge(pass_cost[0]); // (the clearing is charged to the first pass)
       if (passes_beside_joint_blocks && first_thread)
         for (unsigned int p = 0; p < parts.force_passes.size(); ++p)
           {
@@ -196,7 +207,7 @@ namespace rc_fdem
       charge(threads > 1 ? waiting_cost : triangle_cost);
 #pragma omp for schedule(static)
       for (unsigned int b = 0; b < n_triangle_blocks; ++b)
-        block_viscous_power[b] = kernel(b * block_size, std::min(n_tri, (b + 1) * block_size),
+        block_sums[b] = step_kernel(b * block_size, std::min(n_tri, (b + 1) * block_size),
                                         parts.triangles, parts.slots, step_input, parts.state);
       charge(triangle_cost);
       if (omp_get_thread_num() == 0)
@@ -209,11 +220,21 @@ namespace rc_fdem
     if (parts.damping)
       {
         double power = 0.0;
-        for (const double p : block_viscous_power)
-          power += p;
+        for (const auto &sums : block_sums)
+          power += sums.viscous_power;
         // the kick of the first step is half a step long
         viscous_dissipation += step_input.kick_fraction * dt * power;
       }
+    if (step_input.mass_damping_rate > 0.0)
+      {
+        double power = 0.0, kinetic = 0.0;
+        for (const auto &sums : block_sums)
+          power += sums.mass_damping_power, kinetic += sums.kinetic_energy;
+        last_mass_damping_work = -dt * power;
+        last_kinetic_energy    = kinetic;
+      }
+    else
+      last_mass_damping_work = 0.0, last_kinetic_energy.reset();
     // Moving supports deliver the power R . v with the reaction R = -f of the step.
     if (!moving_constraints.empty())
       {
@@ -233,6 +254,17 @@ namespace rc_fdem
     current_time += dt;
     ++steps_done;
     costs.charge_since(triangle_cost, clock);
+  }
+
+  void
+  ExplicitSolver::clear_loads()
+  {
+    // On the thread that adds the loads: the triangle pass on the other cores only reads
+    // them, so a load line crosses between the cores once per step, not twice.
+    if (parts.force_passes.empty())
+      return;
+    std::fill(parts.loads->fx.begin(), parts.loads->fx.end(), 0.0);
+    std::fill(parts.loads->fy.begin(), parts.loads->fy.end(), 0.0);
   }
 
   unsigned int

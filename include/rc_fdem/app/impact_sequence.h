@@ -64,11 +64,11 @@ namespace rc_fdem::app
   public:
     ImpactSequence(const Scene &scene, Model &model, double dt);
 
-    /** The settling damping, to run among the force passes (after the model's). */
-    ForcePass *
-    settling_pass()
+    /** The viscous settling's rate, 1/s (0: off), for the solver to apply (SolverParts::mass_damping_rate). */
+    const double *
+    settling_rate() const
     {
-      return &settling;
+      return settling.rate();
     }
 
     /** Its history.csv columns: the stage, weight handling and settling work. */

@@ -41,8 +41,10 @@ namespace rc_fdem::app
   /** Bumped whenever the layout or meaning of a dataset changes (2: the concrete joints'
    *  points as one dataset per member, the settling's `kinetic` one value; session 15.
    *  3: `passes/<k>` in the order of the force-pass table, contact, interlock, bars;
-   *  the sequence's stages with their load-cell peaks and its impulse window; session 16). */
-  inline constexpr unsigned int checkpoint_format_version = 3;
+   *  the sequence's stages with their load-cell peaks and its impulse window; session 16.
+   *  4: the settling without its last forces, which the triangle pass now books in the
+   *  step that applies them; session 17). */
+  inline constexpr unsigned int checkpoint_format_version = 4;
   inline constexpr const char  *checkpoint_file_name      = "checkpoint.h5";
 
   /** Hash of the entries that define the model: all but Output/ and Time/End time. */

@@ -19,8 +19,22 @@ namespace rc_fdem::bulk
     // the velocity update takes kick_fraction dt: 1/2 in the first step, which starts
     // the leapfrog from v(0) (v(1/2) = v(0) + dt a(0) / 2), 1 after
     double kick_fraction = 1.0;
-    // nodal loads of force passes (contact, bars), cleared once added; null without
-    double *load_x = nullptr, *load_y = nullptr;
+    // nodal loads of force passes (contact, bars), read only (the passes' thread clears
+    // them before it adds the next step's); null without
+    const double *load_x = nullptr, *load_y = nullptr;
+    // with_mass_damping: f = -rate m v(n - 1/2) on every free direction (inverse mass
+    // > 0), 1/s: an impact sequence's settling between impacts
+    double mass_damping_rate = 0.0;
+  };
+
+  /** What the triangle pass sums over its range besides the update. */
+  struct StepSums
+  {
+    // -sum f_visc . v(n) (W), v(n) the mean of the half-step velocities; 0 without damping
+    double viscous_power = 0.0;
+    // with_mass_damping: sum f_d . v(n + 1/2) of the mass damping's forces f_d (W, <= 0),
+    // and the kinetic energy of v(n + 1/2), J
+    double mass_damping_power = 0.0, kinetic_energy = 0.0;
   };
 
   /**
@@ -28,18 +42,24 @@ namespace rc_fdem::bulk
    * finite-strain CST (elastic + optional viscous part), plus the bond forces its
    * edges received from the joint pass, plus gravity, then the central-difference
    * update of the triangle's own three nodes (with_loads: plus the nodal loads of
-   * the force passes, which it clears for the next step):
+   * the force passes, which it only reads):
    *   v(n+1/2) = v(n-1/2) + dt f(n) / m,   x(n+1) = x(n) + dt v(n+1/2),
    * with v(1/2) = v(0) + dt f(0) / (2 m) in the first step (StepInput::kick_fraction).
    * Race-free without atomics because every triangle owns its nodes. The effects
    * are template arguments, so a scene without damping, gravity or joints runs a
    * kernel that has none of their instructions.
    *
-   * Returns the viscous dissipation rate of the range, -sum f_visc . v(n) (W), with
-   * v(n) the mean of the half-step velocities; zero without damping.
+   * with_mass_damping adds the force -rate m v(n - 1/2) on the free directions to the
+   * passes' loads, where the settling pass of an impact sequence used to add it (the
+   * same sums, so the same bits), and sums its power and the kinetic energy after the
+   * update, which the sequence's rest criterion and ledger need: no pass over the nodes
+   * of its own, and no second core reading all of them.
+   *
+   * Returns the range's sums (StepSums).
    */
-  template <bool with_damping, bool with_gravity, bool with_joints, bool with_loads = false>
-  double
+  template <bool with_damping, bool with_gravity, bool with_joints, bool with_loads = false,
+            bool with_mass_damping = false>
+  StepSums
   advance_triangles(const unsigned int            begin,
                     const unsigned int            end,
                     const TriangleSet            &triangles,
@@ -85,19 +105,20 @@ namespace rc_fdem::bulk
                                    *const __restrict sy2 = sy1 + n, *const __restrict sy3 = sy2 + n,
                                    *const __restrict sy4 = sy3 + n, *const __restrict sy5 = sy4 + n;
     // (no arithmetic on the null pointers of a scene without loads)
-    double *const __restrict lx0 = step.load_x, *const __restrict lx1 = with_loads ? lx0 + n : lx0,
-                             *const __restrict lx2 = with_loads ? lx1 + n : lx0;
-    double *const __restrict ly0 = step.load_y, *const __restrict ly1 = with_loads ? ly0 + n : ly0,
-                             *const __restrict ly2 = with_loads ? ly1 + n : ly0;
+    const double *const __restrict lx0 = step.load_x, *const __restrict lx1 = with_loads ? lx0 + n : lx0,
+                                   *const __restrict lx2 = with_loads ? lx1 + n : lx0;
+    const double *const __restrict ly0 = step.load_y, *const __restrict ly1 = with_loads ? ly0 + n : ly0,
+                                   *const __restrict ly2 = with_loads ? ly1 + n : ly0;
     (void)lx0, (void)lx1, (void)lx2, (void)ly0, (void)ly1, (void)ly2;
     const double dt = step.dt, gx = step.gravity_x, gy = step.gravity_y;
     const double dt_kick = step.kick_fraction * step.dt;
-    (void)eta, (void)gx, (void)gy, (void)m0, (void)m1, (void)m2;
+    const double rate = step.mass_damping_rate;
+    (void)eta, (void)gx, (void)gy, (void)m0, (void)m1, (void)m2, (void)rate;
     (void)sx0, (void)sx1, (void)sx2, (void)sx3, (void)sx4, (void)sx5;
     (void)sy0, (void)sy1, (void)sy2, (void)sy3, (void)sy4, (void)sy5;
 
-    double viscous_power = 0.0;
-#pragma omp simd reduction(+ : viscous_power)
+    double viscous_power = 0.0, damping_power = 0.0, kinetic = 0.0;
+#pragma omp simd reduction(+ : viscous_power, damping_power, kinetic)
     for (std::size_t e = begin; e < end; ++e)
       {
         const Matrix2 F = edge_map(x1[e] - x0[e], y1[e] - y0[e], x2[e] - x0[e],
@@ -140,11 +161,23 @@ namespace rc_fdem::bulk
             f1x += sx1[e] + sx2[e], f1y += sy1[e] + sy2[e];
             f2x += sx3[e] + sx4[e], f2y += sy3[e] + sy4[e];
           }
-        if constexpr (with_loads)
+        // the mass damping's forces, as the settling pass computed them (its sign and
+        // product order), from v(n - 1/2), before the update
+        double d0x = 0.0, d0y = 0.0, d1x = 0.0, d1y = 0.0, d2x = 0.0, d2y = 0.0;
+        if constexpr (with_mass_damping)
+          {
+            d0x = ix0[e] > 0.0 ? -rate * m0[e] * u0[e] : 0.0, d0y = iy0[e] > 0.0 ? -rate * m0[e] * w0[e] : 0.0;
+            d1x = ix1[e] > 0.0 ? -rate * m1[e] * u1[e] : 0.0, d1y = iy1[e] > 0.0 ? -rate * m1[e] * w1[e] : 0.0;
+            d2x = ix2[e] > 0.0 ? -rate * m2[e] * u2[e] : 0.0, d2y = iy2[e] > 0.0 ? -rate * m2[e] * w2[e] : 0.0;
+            // the last term of the loads' sum, as the pass that came last added it
+            f0x += (with_loads ? lx0[e] : 0.0) + d0x, f0y += (with_loads ? ly0[e] : 0.0) + d0y;
+            f1x += (with_loads ? lx1[e] : 0.0) + d1x, f1y += (with_loads ? ly1[e] : 0.0) + d1y;
+            f2x += (with_loads ? lx2[e] : 0.0) + d2x, f2y += (with_loads ? ly2[e] : 0.0) + d2y;
+          }
+        else if constexpr (with_loads)
           {
             f0x += lx0[e], f0y += ly0[e], f1x += lx1[e], f1y += ly1[e];
             f2x += lx2[e], f2y += ly2[e];
-            lx0[e] = 0.0, ly0[e] = 0.0, lx1[e] = 0.0, ly1[e] = 0.0, lx2[e] = 0.0, ly2[e] = 0.0;
           }
         if constexpr (with_gravity)
           {
@@ -163,8 +196,15 @@ namespace rc_fdem::bulk
         if constexpr (with_damping)
           viscous_power -= 0.5 * (fv0x * u0[e] + fv0y * w0[e] + fv1x * u1[e] +
                                   fv1y * w1[e] + fv2x * u2[e] + fv2y * w2[e]);
+        if constexpr (with_mass_damping)
+          {
+            // the force of this step moves through v(n + 1/2) dt
+            damping_power += d0x * u0[e] + d0y * w0[e] + d1x * u1[e] + d1y * w1[e] + d2x * u2[e] + d2y * w2[e];
+            kinetic += 0.5 * m0[e] * (u0[e] * u0[e] + w0[e] * w0[e]) + 0.5 * m1[e] * (u1[e] * u1[e] + w1[e] * w1[e]) +
+                       0.5 * m2[e] * (u2[e] * u2[e] + w2[e] * w2[e]);
+          }
       }
-    return viscous_power;
+    return {viscous_power, damping_power, kinetic};
   }
 
   /** Elastic (stored) energy of triangles [begin, end) at the current positions, J. */

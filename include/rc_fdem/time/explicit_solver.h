@@ -13,8 +13,8 @@
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <string>
-
 #include <vector>
 
 namespace rc_fdem
@@ -36,6 +36,10 @@ namespace rc_fdem
     // effects that add nodal forces (contact, bars) and their load buffer; none: no loads
     std::vector<ForcePass *> force_passes = {};
     NodalLoads              *loads        = nullptr;
+    // the rate of a mass-proportional damping f = -rate m v on the free directions, 1/s,
+    // applied inside the triangle pass whenever it is above 0; its owner (an impact
+    // sequence's settling) changes it between steps. null: never (no such kernel is made)
+    const double *mass_damping_rate = nullptr;
   };
 
   /**
@@ -65,6 +69,22 @@ namespace rc_fdem
      */
     energy::EnergyLedger
     step_with_energy();
+
+    /**
+     * The energy the mass damping (SolverParts::mass_damping_rate) took in the last step,
+     * J (>= 0; 0 if it was off): its force at the step's start through the step's drift.
+     */
+    double
+    mass_damping_work() const
+    {
+      return last_mass_damping_work;
+    }
+    /** The kinetic energy of v(n + 1/2) after the last step, J, where the mass damping ran in it. */
+    const std::optional<double> &
+    kinetic_energy_after_damped_step() const
+    {
+      return last_kinetic_energy;
+    }
 
     /** Each force pass's terms of the ledger of the last step_with_energy(), in pass order. */
     const std::vector<energy::PassEnergy> &
@@ -139,9 +159,9 @@ namespace rc_fdem
     load(const checkpoint::CheckpointReader &file, const std::string &prefix) override;
 
   private:
-    using TriangleKernel = double (*)(unsigned int, unsigned int, const bulk::TriangleSet &,
-                                      const joints::EdgeForceSlots &, const bulk::StepInput &,
-                                      NodalState &);
+    using TriangleKernel = bulk::StepSums (*)(unsigned int, unsigned int, const bulk::TriangleSet &,
+                                              const joints::EdgeForceSlots &, const bulk::StepInput &,
+                                              NodalState &);
     static constexpr unsigned int block_size = 512;
     // Below this many triangles per thread a step is too short to share: waking the
     // second thread would cost more than it saves. Results do not depend on it.
@@ -153,6 +173,8 @@ namespace rc_fdem
     stored_energy(double &bond_energy) const;
     void
     finish_fracture_passes(bool with_energy);
+    void
+    clear_loads();
     // the next untaken block of fracture group g, from the front or from the back; no_block: none
     unsigned int
     take_fracture_block(unsigned int g, bool from_front);
@@ -164,9 +186,12 @@ namespace rc_fdem
     double           dt;
     unsigned int     threads;
     TriangleKernel   kernel;
+    TriangleKernel   mass_damped_kernel = nullptr; // the same with the mass damping
     bulk::StepInput  step_input;
     unsigned int     n_triangle_blocks, n_joint_blocks;
-    std::vector<double> block_viscous_power;
+    std::vector<bulk::StepSums> block_sums;
+    double                last_mass_damping_work = 0.0; // J, of the last step
+    std::optional<double> last_kinetic_energy;          // J, after the last step, if damped
     std::vector<const loading::Constraint *> moving_constraints;
     std::vector<double> previous_vx, previous_vy;
     // per fracture group: its per-block results, and its block count (changes as joints break)
