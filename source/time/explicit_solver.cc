@@ -45,7 +45,7 @@ namespace rc_fdem
       for (const auto &g : *parts.fracture_groups)
         {
           with_joints = with_joints || g.joints.n_joints > 0;
-          n_fracture_blocks.push_back(n_blocks(g.joints.n_joints, block_size));
+          n_fracture_blocks.push_back(n_blocks(g.joints.n_joints, fracture_block_size));
           fracture_blocks.emplace_back(n_fracture_blocks.back());
         }
     fracture_block_range = std::vector<std::atomic<std::uint64_t>>(n_fracture_blocks.size());
@@ -199,7 +199,7 @@ namespace rc_fdem
           // its own cache; with dynamic blocks the pass cost two threads 1.8 times the
           // CPU time of one (doc/performance.md).
           for (unsigned int b; (b = take_fracture_block(g, first_thread)) != no_block;)
-            fracture_blocks[g][b] = pass(b * block_size, std::min(n, (b + 1) * block_size), group,
+            fracture_blocks[g][b] = pass(b * fracture_block_size, std::min(n, (b + 1) * fracture_block_size), group,
                                          parts.state, parts.slots, dt);
           charge(fracture_cost[g]);
         }
@@ -307,7 +307,7 @@ namespace rc_fdem
           {
             // The positions are x(n+1) now; the joint broke at the pass of x(n).
             joints::remove_broken_joints(group, parts.slots, parts.state, current_time, steps_done);
-            n_fracture_blocks[g] = n_blocks(group.joints.n_joints, block_size);
+            n_fracture_blocks[g] = n_blocks(group.joints.n_joints, fracture_block_size);
           }
         clock = costs.charge_since(fracture_cost[g], clock);
       }
@@ -436,6 +436,6 @@ namespace rc_fdem
     last_constraint_power = sums[3], initial_energy = sums[4], energy_scale = sums[5];
     fracture_recoverable = sums[6];
     for (unsigned int g = 0; g < n_fracture_blocks.size(); ++g)
-      n_fracture_blocks[g] = n_blocks((*parts.fracture_groups)[g].joints.n_joints, block_size);
+      n_fracture_blocks[g] = n_blocks((*parts.fracture_groups)[g].joints.n_joints, fracture_block_size);
   }
 } // namespace rc_fdem

@@ -163,6 +163,9 @@ namespace rc_fdem
                                               const joints::EdgeForceSlots &, const bulk::StepInput &,
                                               NodalState &);
     static constexpr unsigned int block_size = 512;
+    // The concrete joints' blocks, which the threads take until they meet: smaller, so
+    // that the last one a thread takes ends nearer to the other's (two chunks of the pass).
+    static constexpr unsigned int fracture_block_size = 256;
     // Below this many triangles per thread a step is too short to share: waking the
     // second thread would cost more than it saves. Results do not depend on it.
     static constexpr unsigned int min_triangles_per_thread = 1024;
