@@ -1,6 +1,7 @@
 #include <rc_fdem/app/impact_input.h>
 #include <rc_fdem/app/scene.h>
 #include <rc_fdem/base/input_error.h>
+#include <rc_fdem/base/parameter_binding.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -21,40 +22,49 @@ namespace rc_fdem::app
     }
 
     void
-    declare_stage(dealii::ParameterHandler &prm)
+    declare_stage(dealii::ParameterHandler &prm, ImpactStageInput &s)
     {
-      prm.declare_entry("Drop-weight mass", "0", Patterns::Double(0.0),
-                        "Mass of this impact's drop-weight [kg] (required). The weight keeps "
-                        "the drop-weight body's shape; its density is scaled to the mass.");
-      prm.declare_entry("Speed", "0", Patterns::Double(),
-                        "Downward speed of the drop-weight at the start of the stage [m/s] "
-                        "(required, positive).");
-      prm.declare_entry("Starting gap", "0.001", Patterns::Double(),
-                        "Gap between the drop-weight's bottom and the impact plate's current "
-                        "top at the start of the stage [m] (positive).");
-      prm.declare_entry("Maximum duration", "0", Patterns::Double(0.0),
-                        "The stage ends at the latest after this time [s]; 0: no limit (then "
-                        "the rest criterion must be given).");
-      prm.declare_entry("Rest kinetic energy", "0", Patterns::Double(0.0),
-                        "The beam is at rest when the kinetic energy of the model is below "
-                        "this [J] ... (0: no rest criterion)");
-      prm.declare_entry("Rest midspan velocity", "0", Patterns::Double(0.0),
-                        "... and the speed of the midspan probe below this [m/s] ...");
-      prm.declare_entry("Rest time", "0", Patterns::Double(0.0),
-                        "... on every history row for this long [s]; the stage then ends. "
-                        "Checked only after the drop-weight was lifted away.");
-      prm.declare_entry("Settling damping", "0", Patterns::Double(0.0),
-                        "Mass-proportional damping alpha [1/s] (force -alpha m v on every "
-                        "node) from the lifting of the drop-weight to the end of the stage: "
-                        "dynamic relaxation to the residual state; its work is the ledger "
-                        "term 'settling'. 0: none. For 'Settling method = viscous'.");
-      prm.declare_entry("Settling method", "viscous", Patterns::Selection("viscous|kinetic"),
-                        "How the beam is brought to rest once the drop-weight is lifted away. "
-                        "viscous: the mass-proportional 'Settling damping'. kinetic: kinetic "
-                        "damping (dynamic relaxation without a coefficient): the motion is "
-                        "free, and at each peak of the model's kinetic energy every free "
-                        "node's velocity is set to zero; its work is the ledger term "
-                        "'settling'. Leave 'Settling damping' at 0 with it.");
+      add_parameter(prm, "Drop-weight mass", s.mass,
+                    "Mass of this impact's drop-weight [kg] (required). The weight keeps "
+                    "the drop-weight body's shape; its density is scaled to the mass.",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Speed", s.speed,
+                    "Downward speed of the drop-weight at the start of the stage [m/s] "
+                    "(required, positive).",
+                    Patterns::Double());
+      add_parameter(prm, "Starting gap", s.gap,
+                    "Gap between the drop-weight's bottom and the impact plate's current "
+                    "top at the start of the stage [m] (positive).",
+                    Patterns::Double());
+      add_parameter(prm, "Maximum duration", s.maximum_duration,
+                    "The stage ends at the latest after this time [s]; 0: no limit (then "
+                    "the rest criterion must be given).",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Rest kinetic energy", s.rest_kinetic_energy,
+                    "The beam is at rest when the kinetic energy of the model is below "
+                    "this [J] ... (0: no rest criterion)",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Rest midspan velocity", s.rest_midspan_velocity,
+                    "... and the speed of the midspan probe below this [m/s] ...",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Rest time", s.rest_time,
+                    "... on every history row for this long [s]; the stage then ends. "
+                    "Checked only after the drop-weight was lifted away.",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Settling damping", s.settling_damping,
+                    "Mass-proportional damping alpha [1/s] (force -alpha m v on every "
+                    "node) from the lifting of the drop-weight to the end of the stage: "
+                    "dynamic relaxation to the residual state; its work is the ledger "
+                    "term 'settling'. 0: none. For 'Settling method = viscous'.",
+                    Patterns::Double(0.0));
+      add_selection(prm, "Settling method", s.settling_method,
+                    {{"viscous", SettlingMethod::viscous}, {"kinetic", SettlingMethod::kinetic}},
+                    "How the beam is brought to rest once the drop-weight is lifted away. "
+                    "viscous: the mass-proportional 'Settling damping'. kinetic: kinetic "
+                    "damping (dynamic relaxation without a coefficient): the motion is "
+                    "free, and at each peak of the model's kinetic energy every free "
+                    "node's velocity is set to zero; its work is the ledger term "
+                    "'settling'. Leave 'Settling damping' at 0 with it.");
     }
   } // namespace
 
@@ -82,56 +92,38 @@ namespace rc_fdem::app
   }
 
   void
-  declare_impact_sections(dealii::ParameterHandler &prm, const unsigned int n_impacts)
+  declare_impact_sections(dealii::ParameterHandler &prm, const unsigned int n_impacts,
+                          ImpactSequenceInput &in)
   {
     prm.enter_subsection("Impact sequence");
-    prm.declare_entry("Midspan probe", "", Patterns::Anything(),
-                      "Scenes with 'Impact <k>' subsections: the displacement probe (y) whose "
-                      "peak, residual and speed the stages report and test (a name from "
-                      "'Probes').");
-    prm.declare_entry("Removal lift", "1", Patterns::Double(0.0),
-                      "How far the drop-weight is lifted (and then held) once it has "
-                      "rebounded off the plate, so that it does not strike again [m].");
+    add_parameter(prm, "Midspan probe", in.midspan_probe,
+                  "Scenes with 'Impact <k>' subsections: the displacement probe (y) whose "
+                  "peak, residual and speed the stages report and test (a name from "
+                  "'Probes').",
+                  Patterns::Anything());
+    add_parameter(prm, "Removal lift", in.removal_lift,
+                  "How far the drop-weight is lifted (and then held) once it has "
+                  "rebounded off the plate, so that it does not strike again [m].",
+                  Patterns::Double(0.0));
     prm.leave_subsection();
-    if (n_impacts == 0)
+    // n = 0: the generic 'Impact <k>', bound to a stage that check_impact_sections drops
+    in.stages.resize(std::max(n_impacts, 1u));
+    for (unsigned int k = 1; k <= in.stages.size(); ++k)
       {
-        prm.enter_subsection("Impact <k>");
-        declare_stage(prm);
-        prm.leave_subsection();
-      }
-    for (unsigned int k = 1; k <= n_impacts; ++k)
-      {
-        prm.enter_subsection("Impact " + std::to_string(k));
-        declare_stage(prm);
+        prm.enter_subsection(n_impacts == 0 ? std::string("Impact <k>") : "Impact " + std::to_string(k));
+        declare_stage(prm, in.stages[k - 1]);
         prm.leave_subsection();
       }
   }
 
-  ImpactSequenceInput
-  parse_impact_sections(dealii::ParameterHandler &prm, const unsigned int n_impacts,
-                        const std::string &file)
+  void
+  check_impact_sections(ImpactSequenceInput &in, const unsigned int n_impacts, const std::string &file)
   {
-    ImpactSequenceInput in;
-    prm.enter_subsection("Impact sequence");
-    in.midspan_probe = prm.get("Midspan probe");
-    in.removal_lift  = prm.get_double("Removal lift");
-    prm.leave_subsection();
+    in.stages.resize(n_impacts);
     for (unsigned int k = 1; k <= n_impacts; ++k)
       {
-        const std::string section = "Impact " + std::to_string(k);
-        prm.enter_subsection(section);
-        ImpactStageInput s;
-        s.mass                  = prm.get_double("Drop-weight mass");
-        s.speed                 = prm.get_double("Speed");
-        s.gap                   = prm.get_double("Starting gap");
-        s.maximum_duration      = prm.get_double("Maximum duration");
-        s.rest_kinetic_energy   = prm.get_double("Rest kinetic energy");
-        s.rest_midspan_velocity = prm.get_double("Rest midspan velocity");
-        s.rest_time             = prm.get_double("Rest time");
-        s.settling_damping      = prm.get_double("Settling damping");
-        s.settling_method       = prm.get("Settling method") == "kinetic" ? SettlingMethod::kinetic :
-                                                                            SettlingMethod::viscous;
-        prm.leave_subsection();
+        const std::string       section = "Impact " + std::to_string(k);
+        const ImpactStageInput &s       = in.stages[k - 1];
         if (s.settling_method == SettlingMethod::kinetic && s.settling_damping > 0.0)
           throw InputError(file, section + "/Settling damping",
                            number(s.settling_damping) + " 1/s is a coefficient of the viscous "
@@ -166,9 +158,7 @@ namespace rc_fdem::app
           throw InputError(file, section,
                            "the stage has no end: give 'Maximum duration', or the rest criterion "
                            "('Rest kinetic energy', 'Rest midspan velocity', 'Rest time'), or both");
-        in.stages.push_back(s);
       }
-    return in;
   }
 
   void

@@ -12,9 +12,9 @@ namespace rc_fdem::app
   }
 
   std::vector<std::string>
-  checked_names(dealii::ParameterHandler &prm, const std::string &entry, const std::string &file)
+  checked_names(const std::string &list, const std::string &entry, const std::string &file)
   {
-    auto names = split_list(prm.get(entry));
+    auto names = split_list(list);
     for (unsigned int i = 0; i < names.size(); ++i)
       for (unsigned int j = 0; j < i; ++j)
         if (names[i] == names[j])

@@ -1,6 +1,7 @@
 #include <rc_fdem/app/reinforcement_input.h>
 #include <rc_fdem/app/name_lists.h>
 #include <rc_fdem/base/input_error.h>
+#include <rc_fdem/base/parameter_binding.h>
 #include <rc_fdem/rebar/bond_slip_law.h>
 
 #include <algorithm>
@@ -15,73 +16,80 @@ namespace rc_fdem::app
     namespace Patterns = dealii::Patterns;
 
     const Patterns::List name_list(Patterns::Anything(), 0, Patterns::List::max_int_value, ",");
-    const Patterns::List point_pattern(Patterns::Double(), 2, 2, ",");
 
     void
-    declare_steel(ParameterHandler &prm)
+    declare_steel(ParameterHandler &prm, SteelInput &s)
     {
-      prm.declare_entry("Elastic modulus", "200e9", Patterns::Double(0.0), "E_s of the steel [Pa].");
-      prm.declare_entry("Yield stress", "0", Patterns::Double(0.0), "f_y [Pa] (required).");
-      prm.declare_entry("Ultimate stress", "0", Patterns::Double(0.0),
-                        "f_u [Pa], reached at the ultimate strain (required, >= f_y).");
-      prm.declare_entry("Hardening onset strain", "0", Patterns::Double(0.0),
-                        "eps_sh, end of the yield plateau [-] (required, >= f_y / E_s).");
-      prm.declare_entry("Ultimate strain", "0", Patterns::Double(0.0),
-                        "eps_u, strain at f_u; the bar breaks past it [-] (required).");
-      prm.declare_entry("Hardening exponent", "2", Patterns::Double(1.0),
-                        "p of the power-law hardening branch [-]; 1: linear hardening.");
-      prm.declare_entry("Unloading beta", "1", Patterns::Double(0.0),
-                        "beta of the slip-strain unloading curve at a crack (paper eq. 10) [-].");
-      prm.declare_entry("Post-yield slip coefficient", "0.047", Patterns::Double(0.0),
-                        "c_pl of the post-yield slip envelope s = s_y + c_pl (f_u - f_y)[MPa] "
-                        "(eps - eps_sh) [1/MPa] (see doc/theory/reinforcement.md 2.2).");
+      add_parameter(prm, "Elastic modulus", s.law.elastic_modulus, "E_s of the steel [Pa].",
+                    Patterns::Double(0.0), "200e9");
+      add_parameter(prm, "Yield stress", s.law.yield_stress, "f_y [Pa] (required).",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Ultimate stress", s.law.ultimate_stress,
+                    "f_u [Pa], reached at the ultimate strain (required, >= f_y).",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Hardening onset strain", s.law.hardening_onset_strain,
+                    "eps_sh, end of the yield plateau [-] (required, >= f_y / E_s).",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Ultimate strain", s.law.ultimate_strain,
+                    "eps_u, strain at f_u; the bar breaks past it [-] (required).",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Hardening exponent", s.law.hardening_exponent,
+                    "p of the power-law hardening branch [-]; 1: linear hardening.",
+                    Patterns::Double(1.0));
+      add_parameter(prm, "Unloading beta", s.unloading_beta,
+                    "beta of the slip-strain unloading curve at a crack (paper eq. 10) [-].",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Post-yield slip coefficient", s.post_yield_slip_coefficient,
+                    "c_pl of the post-yield slip envelope s = s_y + c_pl (f_u - f_y)[MPa] "
+                    "(eps - eps_sh) [1/MPa] (see doc/theory/reinforcement.md 2.2).",
+                    Patterns::Double(0.0));
     }
 
     void
-    declare_bar(ParameterHandler &prm)
+    declare_bar(ParameterHandler &prm, BarLineInput &b)
     {
-      prm.declare_entry("Steel", "", Patterns::Anything(), "Steel of the bars (a name from 'Steels').");
-      prm.declare_entry("Start point", "0, 0", point_pattern, "Start of the bar line x, y [m].");
-      prm.declare_entry("End point", "0, 0", point_pattern, "End of the bar line x, y [m].");
-      prm.declare_entry("Bars in line", "1", Patterns::Integer(1),
-                        "Identical bars side by side out of the plane that this line stands for "
-                        "(e.g. 2 bars of a layer, or the 2 legs of a closed stirrup). Area and "
-                        "dowel shear count all of them; the slip law is per bar.");
-      prm.declare_entry("Bar diameter", "0", Patterns::Double(0.0), "Diameter of one bar [m] (required).");
-      prm.declare_entry("Bar area", "0", Patterns::Double(0.0),
-                        "Cross-section of one bar [m^2]; 0: pi D^2 / 4.");
-      prm.declare_entry("Copies", "1", Patterns::Integer(1),
-                        "Number of copies of the line, each shifted by 'Copy offset' from the "
-                        "last (stirrups at a spacing).");
-      prm.declare_entry("Copy offset", "0, 0", point_pattern,
-                        "Shift between consecutive copies dx, dy [m].");
-      prm.declare_entry("Curvature length", "0", Patterns::Double(0.0),
-                        "L_c of the dowel shear (paper eq. 11) [m]; 0: the length that makes "
-                        "eq. 11 a bar on an elastic foundation (doc/theory/reinforcement.md 2.4).");
-      prm.declare_entry("Foundation coefficient", "0.8", Patterns::Double(0.0),
-                        "c1 of the foundation modulus under the dowel, used when 'Curvature "
-                        "length' is 0 [-].");
-      prm.declare_entry("Crack spacing", "0", Patterns::Double(0.0),
-                        "Spacing l_cr of the cracks along the bar in the adjacent-crack "
-                        "reduction of the slip (paper eqs. 12-13) [m]: a property of the "
-                        "member (cover, bar, bond), e.g. the mean crack spacing of fib Model "
-                        "Code 2010 7.6.4. 0: half the element size at each bar joint, as in the "
-                        "paper; that ties the bar's response at a crack to the mesh "
-                        "(doc/mesh_convergence.md).");
-      prm.declare_entry("Curvature yield weight", "1", Patterns::Double(0.0, 1.0),
-                        "Weight of the yield reduction by the dowel's bending [-]; 0: none.");
-      prm.declare_entry("Strain probe", "", Patterns::Anything(),
-                        "Empty, or a point x, y [m]: history.csv gets the strain of the bar "
-                        "element nearest to it and of the nearest bar joint (crack).");
-    }
-
-
-
-    std::pair<double, double>
-    point(ParameterHandler &prm, const std::string &entry)
-    {
-      const auto v = dealii::Utilities::string_to_double(split_list(prm.get(entry)));
-      return {v[0], v[1]};
+      add_parameter(prm, "Steel", b.steel_name, "Steel of the bars (a name from 'Steels').",
+                    Patterns::Anything());
+      add_pair(prm, "Start point", b.start_x, b.start_y, "Start of the bar line x, y [m].");
+      add_pair(prm, "End point", b.end_x, b.end_y, "End of the bar line x, y [m].");
+      add_parameter(prm, "Bars in line", b.count,
+                    "Identical bars side by side out of the plane that this line stands for "
+                    "(e.g. 2 bars of a layer, or the 2 legs of a closed stirrup). Area and "
+                    "dowel shear count all of them; the slip law is per bar.",
+                    Patterns::Integer(1));
+      add_parameter(prm, "Bar diameter", b.diameter, "Diameter of one bar [m] (required).",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Bar area", b.bar_area, "Cross-section of one bar [m^2]; 0: pi D^2 / 4.",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Copies", b.copies,
+                    "Number of copies of the line, each shifted by 'Copy offset' from the "
+                    "last (stirrups at a spacing).",
+                    Patterns::Integer(1));
+      add_pair(prm, "Copy offset", b.offset_x, b.offset_y,
+               "Shift between consecutive copies dx, dy [m].");
+      add_parameter(prm, "Curvature length", b.curvature_length,
+                    "L_c of the dowel shear (paper eq. 11) [m]; 0: the length that makes "
+                    "eq. 11 a bar on an elastic foundation (doc/theory/reinforcement.md 2.4).",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Foundation coefficient", b.foundation_coefficient,
+                    "c1 of the foundation modulus under the dowel, used when 'Curvature "
+                    "length' is 0 [-].",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Crack spacing", b.crack_spacing,
+                    "Spacing l_cr of the cracks along the bar in the adjacent-crack "
+                    "reduction of the slip (paper eqs. 12-13) [m]: a property of the "
+                    "member (cover, bar, bond), e.g. the mean crack spacing of fib Model "
+                    "Code 2010 7.6.4. 0: half the element size at each bar joint, as in the "
+                    "paper; that ties the bar's response at a crack to the mesh "
+                    "(doc/mesh_convergence.md).",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Curvature yield weight", b.curvature_yield_weight,
+                    "Weight of the yield reduction by the dowel's bending [-]; 0: none.",
+                    Patterns::Double(0.0, 1.0));
+      add_parameter(prm, "Strain probe", b.probe_text,
+                    "Empty, or a point x, y [m]: history.csv gets the strain of the bar "
+                    "element nearest to it and of the nearest bar joint (crack).",
+                    Patterns::Anything());
     }
 
     // The scene entry a message of make_steel_law() is about.
@@ -102,60 +110,56 @@ namespace rc_fdem::app
   } // namespace
 
   void
-  declare_reinforcement_lists(ParameterHandler &prm)
+  declare_reinforcement_lists(ParameterHandler &prm, ReinforcementLists &lists)
   {
-    prm.declare_entry("Steels", "", name_list,
-                      "Names of the reinforcing steels; each has a subsection 'Steel <name>'.");
-    prm.declare_entry("Bars", "", name_list,
-                      "Names of the bar lines (reinforcement); each has a subsection 'Bar <name>'. "
-                      "Empty: no reinforcement, and the time step runs nothing for it.");
+    add_parameter(prm, "Steels", lists.steels,
+                  "Names of the reinforcing steels; each has a subsection 'Steel <name>'.",
+                  name_list);
+    add_parameter(prm, "Bars", lists.bars,
+                  "Names of the bar lines (reinforcement); each has a subsection 'Bar <name>'. "
+                  "Empty: no reinforcement, and the time step runs nothing for it.",
+                  name_list);
   }
 
   ReinforcementNames
-  reinforcement_names(ParameterHandler &lists, const std::string &file)
+  reinforcement_names(const ReinforcementLists &lists, const std::string &file)
   {
-    ReinforcementNames names{checked_names(lists, "Steels", file), checked_names(lists, "Bars", file)};
+    ReinforcementNames names{checked_names(lists.steels, "Steels", file),
+                             checked_names(lists.bars, "Bars", file)};
     if (!names.bars.empty() && names.steels.empty())
       throw InputError(file, "Steels", "lists no steel, but 'Bars' lists bars");
     return names;
   }
 
   void
-  declare_reinforcement_sections(ParameterHandler &prm, const ReinforcementNames &names)
+  declare_reinforcement_sections(ParameterHandler &prm, const ReinforcementNames &names,
+                                 ReinforcementInput &in)
   {
-    for (const auto &n : names.steels)
+    in.steels.resize(names.steels.size());
+    in.bars.resize(names.bars.size());
+    for (unsigned int i = 0; i < names.steels.size(); ++i)
       {
-        prm.enter_subsection("Steel " + n);
-        declare_steel(prm);
+        in.steels[i].name = names.steels[i];
+        prm.enter_subsection("Steel " + names.steels[i]);
+        declare_steel(prm, in.steels[i]);
         prm.leave_subsection();
       }
-    for (const auto &n : names.bars)
+    for (unsigned int i = 0; i < names.bars.size(); ++i)
       {
-        prm.enter_subsection("Bar " + n);
-        declare_bar(prm);
+        in.bars[i].name = names.bars[i];
+        prm.enter_subsection("Bar " + names.bars[i]);
+        declare_bar(prm, in.bars[i]);
         prm.leave_subsection();
       }
   }
 
-  ReinforcementInput
-  parse_reinforcement(ParameterHandler &prm, const ReinforcementNames &names, const std::string &file)
+  void
+  check_reinforcement(ReinforcementInput &in, const ReinforcementNames &names,
+                      const std::string &file)
   {
-    ReinforcementInput in;
-    for (const auto &n : names.steels)
+    for (SteelInput &s : in.steels)
       {
-        const std::string section = "Steel " + n;
-        prm.enter_subsection(section);
-        SteelInput s;
-        s.name                       = n;
-        s.law.elastic_modulus        = prm.get_double("Elastic modulus");
-        s.law.yield_stress           = prm.get_double("Yield stress");
-        s.law.ultimate_stress        = prm.get_double("Ultimate stress");
-        s.law.hardening_onset_strain = prm.get_double("Hardening onset strain");
-        s.law.ultimate_strain        = prm.get_double("Ultimate strain");
-        s.law.hardening_exponent     = prm.get_double("Hardening exponent");
-        s.unloading_beta             = prm.get_double("Unloading beta");
-        s.post_yield_slip_coefficient = prm.get_double("Post-yield slip coefficient");
-        prm.leave_subsection();
+        const std::string section = "Steel " + s.name;
         try
           {
             rebar::make_steel_law(s.law);
@@ -170,33 +174,15 @@ namespace rc_fdem::app
           throw InputError(file, section + "/Ultimate stress",
                            "must exceed 'Yield stress' (the slip envelope after yield needs "
                            "f_u > f_y)");
-        in.steels.push_back(s);
       }
-    for (const auto &n : names.bars)
+    for (BarLineInput &b : in.bars)
       {
-        const std::string section = "Bar " + n;
-        prm.enter_subsection(section);
-        BarLineInput b;
-        b.name = n;
-        const std::string steel = prm.get("Steel");
-        const auto it = std::find(names.steels.begin(), names.steels.end(), steel);
+        const std::string section = "Bar " + b.name;
+        const auto it = std::find(names.steels.begin(), names.steels.end(), b.steel_name);
         if (it == names.steels.end())
           throw InputError(file, section + "/Steel",
-                           "'" + steel + "' is not one of the steels listed in 'Steels'");
+                           "'" + b.steel_name + "' is not one of the steels listed in 'Steels'");
         b.steel = it - names.steels.begin();
-        std::tie(b.start_x, b.start_y) = point(prm, "Start point");
-        std::tie(b.end_x, b.end_y)     = point(prm, "End point");
-        std::tie(b.offset_x, b.offset_y) = point(prm, "Copy offset");
-        b.copies                 = prm.get_integer("Copies");
-        b.count                  = prm.get_integer("Bars in line");
-        b.diameter               = prm.get_double("Bar diameter");
-        b.bar_area               = prm.get_double("Bar area");
-        b.curvature_length       = prm.get_double("Curvature length");
-        b.foundation_coefficient = prm.get_double("Foundation coefficient");
-        b.curvature_yield_weight = prm.get_double("Curvature yield weight");
-        b.crack_spacing          = prm.get_double("Crack spacing");
-        const std::string probe  = prm.get("Strain probe");
-        prm.leave_subsection();
         if (std::hypot(b.end_x - b.start_x, b.end_y - b.start_y) <= 0.0)
           throw InputError(file, section + "/End point", "the bar has zero length (end = start)");
         if (b.diameter <= 0.0)
@@ -216,9 +202,9 @@ namespace rc_fdem::app
         if (b.curvature_length == 0.0 && b.foundation_coefficient <= 0.0)
           throw InputError(file, section + "/Foundation coefficient",
                            "must be positive when 'Curvature length' is 0");
-        if (!probe.empty())
+        if (!b.probe_text.empty())
           {
-            const auto parts = split_list(probe);
+            const auto parts = split_list(b.probe_text);
             double     v[2]  = {0.0, 0.0};
             bool       ok    = parts.size() == 2;
             for (unsigned int k = 0; ok && k < 2; ++k)
@@ -229,11 +215,9 @@ namespace rc_fdem::app
               }
             if (!ok)
               throw InputError(file, section + "/Strain probe",
-                               "'" + probe + "' is not empty and not a point 'x, y'");
+                               "'" + b.probe_text + "' is not empty and not a point 'x, y'");
             b.probe = true, b.probe_x = v[0], b.probe_y = v[1];
           }
-        in.bars.push_back(b);
       }
-    return in;
   }
 } // namespace rc_fdem::app

@@ -4,6 +4,7 @@
 #include <rc_fdem/app/scene.h>
 #include <rc_fdem/app/scene_file_scan.h>
 #include <rc_fdem/base/input_error.h>
+#include <rc_fdem/base/parameter_binding.h>
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/utilities.h>
@@ -31,112 +32,214 @@ namespace rc_fdem::app
 
     const Patterns::List name_list(Patterns::Anything(), 0, Patterns::List::max_int_value, ",");
 
-    void
-    declare_lists(ParameterHandler &prm)
+    // the names a scene writes for a body's role and bearing (also in messages)
+    const std::vector<std::pair<std::string, BodyRole>> role_names = {
+      {"deformable", BodyRole::deformable},
+      {"drop-weight", BodyRole::drop_weight},
+      {"impact plate", BodyRole::impact_plate},
+      {"support", BodyRole::support},
+      {"hold-down", BodyRole::hold_down}};
+    const std::vector<std::pair<std::string, Bearing>> bearing_names = {
+      {"fixed", Bearing::fixed}, {"pin", Bearing::pin}, {"roller", Bearing::roller}};
+
+    template <typename Enum>
+    const std::string &
+    name_of(const std::vector<std::pair<std::string, Enum>> &names, const Enum value)
     {
-      prm.declare_entry("Name", "scene", Patterns::Anything(),
-                        "Name of the scene; the default output folder is output/<Name>.");
-      prm.declare_entry("Materials", "", name_list,
-                        "Names of the materials; each has a subsection 'Material <name>'.");
-      prm.declare_entry("Bodies", "", name_list,
-                        "Names of the bodies; each has a subsection 'Body <name>'.");
-      prm.declare_entry("Constraints", "", name_list,
-                        "Names of the constraints (supports, prescribed velocities); each "
-                        "has a subsection 'Constraint <name>'.");
-      prm.declare_entry("Probes", "", name_list,
-                        "Names of the history probes; each has a subsection 'Probe <name>'.");
-      declare_reinforcement_lists(prm);
+      return std::find_if(names.begin(), names.end(), [&](const auto &n) { return n.second == value; })
+        ->first;
+    }
+
+    /** The top-level entries of a scene as written: its name and the name lists. */
+    struct NameLists
+    {
+      std::string        name = "scene";
+      std::string        materials, bodies, constraints, probes;
+      ReinforcementLists reinforcement;
+    };
+
+    void
+    declare_lists(ParameterHandler &prm, NameLists &lists)
+    {
+      add_parameter(prm, "Name", lists.name,
+                    "Name of the scene; the default output folder is output/<Name>.",
+                    Patterns::Anything());
+      add_parameter(prm, "Materials", lists.materials,
+                    "Names of the materials; each has a subsection 'Material <name>'.", name_list);
+      add_parameter(prm, "Bodies", lists.bodies,
+                    "Names of the bodies; each has a subsection 'Body <name>'.", name_list);
+      add_parameter(prm, "Constraints", lists.constraints,
+                    "Names of the constraints (supports, prescribed velocities); each "
+                    "has a subsection 'Constraint <name>'.",
+                    name_list);
+      add_parameter(prm, "Probes", lists.probes,
+                    "Names of the history probes; each has a subsection 'Probe <name>'.", name_list);
+      declare_reinforcement_lists(prm, lists.reinforcement);
     }
 
     void
-    declare_global_sections(ParameterHandler &prm)
+    declare_global_sections(ParameterHandler &prm, Scene &scene)
     {
       prm.enter_subsection("Model");
-      prm.declare_entry("Plane model", "plane stress",
-                        Patterns::Selection("plane stress|plane strain"),
-                        "2D idealisation of the triangles.");
-      prm.declare_entry("Thickness", "1", Patterns::Double(0.0),
-                        "Out-of-plane thickness (the beam width) [m].");
-      prm.declare_entry("Gravity", "false", Patterns::Bool(),
-                        "Switch gravity on. Off, the time step runs no gravity instructions.");
-      prm.declare_entry("Maximum triangles", "2e6", Patterns::Double(1.0),
-                        "Largest number of triangles the scene may make, checked before "
-                        "meshing (an element size given in mm instead of m would otherwise "
-                        "fill the memory) [-].");
-      prm.declare_entry("Allow implausible values", "false", Patterns::Bool(),
-                        "For experts: run although entries lie outside their plausible "
-                        "ranges (each range is given with its entry); the run then lists the "
-                        "values it allowed.");
-      prm.declare_entry("Gravitational acceleration", "0, -9.81",
-                        Patterns::List(Patterns::Double(), 2, 2, ","),
-                        "Acceleration of gravity x, y [m/s^2].");
+      add_selection(prm, "Plane model", scene.plane,
+                    {{"plane stress", material::PlaneModel::plane_stress},
+                     {"plane strain", material::PlaneModel::plane_strain}},
+                    "2D idealisation of the triangles.");
+      add_parameter(prm, "Thickness", scene.thickness,
+                    "Out-of-plane thickness (the beam width) [m].", Patterns::Double(0.0));
+      add_parameter(prm, "Gravity", scene.gravity,
+                    "Switch gravity on. Off, the time step runs no gravity instructions.",
+                    Patterns::Bool());
+      add_parameter(prm, "Maximum triangles", scene.max_triangles,
+                    "Largest number of triangles the scene may make, checked before "
+                    "meshing (an element size given in mm instead of m would otherwise "
+                    "fill the memory) [-].",
+                    Patterns::Double(1.0), "2e6");
+      add_parameter(prm, "Allow implausible values", scene.allow_implausible_values,
+                    "For experts: run although entries lie outside their plausible "
+                    "ranges (each range is given with its entry); the run then lists the "
+                    "values it allowed.",
+                    Patterns::Bool());
+      add_pair(prm, "Gravitational acceleration", scene.gravity_x, scene.gravity_y,
+               "Acceleration of gravity x, y [m/s^2].");
       prm.leave_subsection();
 
       prm.enter_subsection("Contact");
-      contact::ContactSettings::declare_parameters(prm);
+      scene.contact.declare_parameters(prm);
       prm.leave_subsection();
 
       prm.enter_subsection("Time");
-      prm.declare_entry("End time", "1e-3", Patterns::Double(0.0), "Simulated time [s].");
-      prm.declare_entry("Time step", "0", Patterns::Double(0.0),
-                        "Time step [s]. 0: 'Safety factor' x dt_critical. A value above "
-                        "dt_critical is refused.");
-      prm.declare_entry("Safety factor", "0.5", Patterns::Double(0.0, 4.0),
-                        "Automatic time step as a fraction of dt_critical [-]. Above 1 the "
-                        "step is past the proven stability bound (the run warns): for "
-                        "finding where a scene really goes unstable (doc/performance.md).");
-      prm.declare_entry("Energy residual bound", "0.01", Patterns::Double(0.0),
-                        "The run stops with an error when |energy residual| exceeds this "
-                        "fraction of the largest energy seen in the run [-].");
+      add_parameter(prm, "End time", scene.time.end_time, "Simulated time [s].",
+                    Patterns::Double(0.0), "1e-3");
+      add_parameter(prm, "Time step", scene.time.time_step,
+                    "Time step [s]. 0: 'Safety factor' x dt_critical. A value above "
+                    "dt_critical is refused.",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Safety factor", scene.time.safety_factor,
+                    "Automatic time step as a fraction of dt_critical [-]. Above 1 the "
+                    "step is past the proven stability bound (the run warns): for "
+                    "finding where a scene really goes unstable (doc/performance.md).",
+                    Patterns::Double(0.0, 4.0));
+      add_parameter(prm, "Energy residual bound", scene.time.energy_residual_bound,
+                    "The run stops with an error when |energy residual| exceeds this "
+                    "fraction of the largest energy seen in the run [-].",
+                    Patterns::Double(0.0));
       prm.leave_subsection();
 
       prm.enter_subsection("Output");
-      prm.declare_entry("Directory", "", Patterns::Anything(),
-                        "Output folder; empty: output/<Name>. Relative to the working directory.");
-      prm.declare_entry("VTU interval", "0", Patterns::Double(0.0),
-                        "Time between VTU snapshots [s]; 0: first and last state only.");
-      prm.declare_entry("History interval", "0", Patterns::Double(0.0),
-                        "Time between history rows and energy checks [s]; 0: every 100 steps.");
-      prm.declare_entry("Checkpoint interval", "0", Patterns::Double(0.0),
-                        "Time between checkpoints (checkpoint.h5 in the output folder) [s]; 0: "
-                        "only at the end of the run and on SIGINT/SIGTERM.");
-      prm.declare_entry("Crack pictures", "true", Patterns::Bool(),
-                        "At the end of a finished run, draw the crack pattern after each impact "
-                        "and the midspan deflection and impact force against time into "
-                        "<Directory>/pictures/ (scripts/crack_pictures.py; needs /usr/bin/python3 "
-                        "with python3-matplotlib, else the command is printed; its failure never "
-                        "fails the run).");
+      add_parameter(prm, "Directory", scene.output.directory,
+                    "Output folder; empty: output/<Name>. Relative to the working directory.",
+                    Patterns::Anything());
+      add_parameter(prm, "VTU interval", scene.output.vtu_interval,
+                    "Time between VTU snapshots [s]; 0: first and last state only.",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "History interval", scene.output.history_interval,
+                    "Time between history rows and energy checks [s]; 0: every 100 steps.",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Checkpoint interval", scene.output.checkpoint_interval,
+                    "Time between checkpoints (checkpoint.h5 in the output folder) [s]; 0: "
+                    "only at the end of the run and on SIGINT/SIGTERM.",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Crack pictures", scene.output.crack_pictures,
+                    "At the end of a finished run, draw the crack pattern after each impact "
+                    "and the midspan deflection and impact force against time into "
+                    "<Directory>/pictures/ (scripts/crack_pictures.py; needs /usr/bin/python3 "
+                    "with python3-matplotlib, else the command is printed; its failure never "
+                    "fails the run).",
+                    Patterns::Bool());
       prm.leave_subsection();
     }
 
+    // `material`: the 'Material' entry as written, resolved by read_scene
     void
-    declare_body(ParameterHandler &prm)
+    declare_body(ParameterHandler &prm, Body &body, std::string &material)
     {
-      prm.declare_entry("Material", "", Patterns::Anything(),
-                        "Material of the body (a name from 'Materials').");
-      prm.declare_entry("Initial velocity", "0; 0", Patterns::Anything(),
-                        "Initial velocity x; y as functions of the reference position x, y "
-                        "(muparser syntax, constant pi) [m/s], e.g. '0; -8' or '-w*y; w*x'.");
-      prm.declare_entry("Role", "deformable",
-                        Patterns::Selection("deformable|drop-weight|impact plate|support|hold-down"),
-                        "What the body is for. support, hold-down: fixed in space (rigid and "
-                        "immobile), carrying loads only through contact. drop-weight: a "
-                        "deformable body whose density follows from 'Mass'. deformable, impact "
-                        "plate: ordinary bodies.");
-      prm.declare_entry("Bearing", "fixed", Patterns::Selection("fixed|pin|roller"),
-                        "Supports and hold-downs: how the body is held. fixed: a rigid block "
-                        "fixed in space (it clamps what it bears where it touches over a "
-                        "width). pin: an elastic body held in x and y at the vertex nearest "
-                        "to 'Bearing point', free to turn about it; roller: held there in y "
-                        "only, free to turn and to slide in x.");
-      prm.declare_entry("Bearing point", "0, 0", Patterns::List(Patterns::Double(), 2, 2, ","),
-                        "Pin or roller bearing: the point x, y [m] (in the scene, after "
-                        "'Offset') whose nearest vertex of the body is held, e.g. the bottom "
-                        "centre of a support block or the top centre of a hold-down.");
-      prm.declare_entry("Mass", "0", Patterns::Double(0.0),
-                        "Mass of the body [kg]; its material's density is replaced by mass / "
-                        "(area x thickness). 0: from the density. Required for a drop-weight.");
-      mesh::BodyMeshSource::declare_parameters(prm);
+      add_parameter(prm, "Material", material, "Material of the body (a name from 'Materials').",
+                    Patterns::Anything());
+      add_parameter(prm, "Initial velocity", body.initial_velocity,
+                    "Initial velocity x; y as functions of the reference position x, y "
+                    "(muparser syntax, constant pi) [m/s], e.g. '0; -8' or '-w*y; w*x'.",
+                    Patterns::Anything());
+      add_selection(prm, "Role", body.role, role_names,
+                    "What the body is for. support, hold-down: fixed in space (rigid and "
+                    "immobile), carrying loads only through contact. drop-weight: a "
+                    "deformable body whose density follows from 'Mass'. deformable, impact "
+                    "plate: ordinary bodies.");
+      add_selection(prm, "Bearing", body.bearing, bearing_names,
+                    "Supports and hold-downs: how the body is held. fixed: a rigid block "
+                    "fixed in space (it clamps what it bears where it touches over a "
+                    "width). pin: an elastic body held in x and y at the vertex nearest "
+                    "to 'Bearing point', free to turn about it; roller: held there in y "
+                    "only, free to turn and to slide in x.");
+      add_parameter(prm, "Bearing point", body.bearing_point,
+                    "Pin or roller bearing: the point x, y [m] (in the scene, after "
+                    "'Offset') whose nearest vertex of the body is held, e.g. the bottom "
+                    "centre of a support block or the top centre of a hold-down.",
+                    Patterns::List(Patterns::Double(), 2, 2, ","));
+      add_parameter(prm, "Mass", body.mass,
+                    "Mass of the body [kg]; its material's density is replaced by mass / "
+                    "(area x thickness). 0: from the density. Required for a drop-weight.",
+                    Patterns::Double(0.0));
+      body.mesh.declare_parameters(prm);
+    }
+
+    /** The names of a scene's repeated subsections, from pass 1. */
+    struct SectionNames
+    {
+      std::vector<std::string> materials, bodies, constraints, probes;
+      ReinforcementNames       reinforcement;
+      unsigned int             n_impacts = 0;
+    };
+
+    /**
+     * Declares every entry of a scene, bound to `scene`: one material, body, constraint,
+     * probe, steel, bar line and impact per name (the vectors are sized here and must
+     * not change size until the file is parsed). `lists` and `body_materials` take the
+     * entries that are read as text first.
+     */
+    void
+    declare_scene(ParameterHandler &prm, const SectionNames &names, Scene &scene, NameLists &lists,
+                  std::vector<std::string> &body_materials)
+    {
+      declare_lists(prm, lists);
+      declare_global_sections(prm, scene);
+      scene.materials.resize(names.materials.size());
+      scene.fracture.resize(names.materials.size());
+      for (unsigned int i = 0; i < names.materials.size(); ++i)
+        {
+          scene.materials[i].name = names.materials[i];
+          prm.enter_subsection("Material " + names.materials[i]);
+          scene.materials[i].declare_parameters(prm);
+          scene.fracture[i].declare_parameters(prm);
+          prm.leave_subsection();
+        }
+      scene.bodies.resize(names.bodies.size());
+      body_materials.resize(names.bodies.size());
+      for (unsigned int i = 0; i < names.bodies.size(); ++i)
+        {
+          scene.bodies[i].name = names.bodies[i];
+          prm.enter_subsection("Body " + names.bodies[i]);
+          declare_body(prm, scene.bodies[i], body_materials[i]);
+          prm.leave_subsection();
+        }
+      scene.constraints.resize(names.constraints.size());
+      for (unsigned int i = 0; i < names.constraints.size(); ++i)
+        {
+          scene.constraints[i].name = names.constraints[i];
+          prm.enter_subsection("Constraint " + names.constraints[i]);
+          scene.constraints[i].declare_parameters(prm);
+          prm.leave_subsection();
+        }
+      scene.probes.resize(names.probes.size());
+      for (unsigned int i = 0; i < names.probes.size(); ++i)
+        {
+          scene.probes[i].name = names.probes[i];
+          prm.enter_subsection("Probe " + names.probes[i]);
+          scene.probes[i].declare_parameters(prm);
+          prm.leave_subsection();
+        }
+      declare_reinforcement_sections(prm, names.reinforcement, scene.reinforcement);
+      declare_impact_sections(prm, names.n_impacts, scene.impacts);
     }
 
 
@@ -419,24 +522,13 @@ namespace rc_fdem::app
   void
   print_parameters(std::ostream &out)
   {
-    ParameterHandler prm;
-    declare_lists(prm);
-    declare_global_sections(prm);
-    prm.enter_subsection("Material <name>");
-    material::ElasticMaterial::declare_parameters(prm);
-    material::ConcreteFracture::declare_parameters(prm);
-    prm.leave_subsection();
-    prm.enter_subsection("Body <name>");
-    declare_body(prm);
-    prm.leave_subsection();
-    prm.enter_subsection("Constraint <name>");
-    loading::Constraint::declare_parameters(prm);
-    prm.leave_subsection();
-    prm.enter_subsection("Probe <name>");
-    output::Probe::declare_parameters(prm);
-    prm.leave_subsection();
-    declare_reinforcement_sections(prm, {{"<name>"}, {"<name>"}});
-    declare_impact_sections(prm, 0);
+    const std::vector<std::string> one{"<name>"};
+    const SectionNames             names{one, one, one, one, {one, one}, 0};
+    Scene                          scene;
+    NameLists                      lists;
+    std::vector<std::string>       body_materials;
+    ParameterHandler               prm;
+    declare_scene(prm, names, scene, lists, body_materials);
     std::ostringstream listing;
     prm.print_parameters(listing, ParameterHandler::PRM | ParameterHandler::KeepDeclarationOrder);
     out << with_ranges(listing.str());
@@ -456,151 +548,80 @@ namespace rc_fdem::app
     check_for_repetitions(file);
 
     // Pass 1: the lists of names, so that a subsection can be declared for each.
-    ParameterHandler lists;
-    declare_lists(lists);
-    parse_file(lists, file, true);
-    const auto material_names   = checked_names(lists, "Materials", file);
-    const auto body_names       = checked_names(lists, "Bodies", file);
-    const auto constraint_names = checked_names(lists, "Constraints", file);
-    const auto probe_names      = checked_names(lists, "Probes", file);
-    const auto rebar_names      = reinforcement_names(lists, file);
-    const unsigned int n_impacts = count_impact_subsections(top_level_subsections(file), file);
-    if (material_names.empty())
+    SectionNames names;
+    {
+      ParameterHandler prm;
+      NameLists        lists;
+      declare_lists(prm, lists);
+      parse_file(prm, file, true);
+      names.materials     = checked_names(lists.materials, "Materials", file);
+      names.bodies        = checked_names(lists.bodies, "Bodies", file);
+      names.constraints   = checked_names(lists.constraints, "Constraints", file);
+      names.probes        = checked_names(lists.probes, "Probes", file);
+      names.reinforcement = reinforcement_names(lists.reinforcement, file);
+      names.n_impacts     = count_impact_subsections(top_level_subsections(file), file);
+    }
+    if (names.materials.empty())
       throw InputError(file, "Materials", "lists no material");
-    if (body_names.empty())
+    if (names.bodies.empty())
       throw InputError(file, "Bodies", "lists no body");
 
-    // Pass 2: everything, strictly.
-    ParameterHandler prm;
-    declare_lists(prm);
-    declare_global_sections(prm);
-    for (const auto &n : material_names)
-      {
-        prm.enter_subsection("Material " + n);
-        material::ElasticMaterial::declare_parameters(prm);
-        material::ConcreteFracture::declare_parameters(prm);
-        prm.leave_subsection();
-      }
-    for (const auto &n : body_names)
-      {
-        prm.enter_subsection("Body " + n);
-        declare_body(prm);
-        prm.leave_subsection();
-      }
-    for (const auto &n : constraint_names)
-      {
-        prm.enter_subsection("Constraint " + n);
-        loading::Constraint::declare_parameters(prm);
-        prm.leave_subsection();
-      }
-    for (const auto &n : probe_names)
-      {
-        prm.enter_subsection("Probe " + n);
-        output::Probe::declare_parameters(prm);
-        prm.leave_subsection();
-      }
-    declare_reinforcement_sections(prm, rebar_names);
-    declare_impact_sections(prm, n_impacts);
+    // Pass 2: everything, strictly, into `scene`; then each part checks what it holds.
+    ParameterHandler         prm;
+    NameLists                lists;
+    std::vector<std::string> body_materials; // per body, its 'Material' entry
+    declare_scene(prm, names, scene, lists, body_materials);
     parse_file(prm, file, false);
     const auto entries = checked_entries(prm, file);
     for (const auto &e : entries)
       scene.entries.emplace_back(e.name, e.value);
-    prm.enter_subsection("Model");
     scene.implausible_values_allowed =
-      check_plausibility(entries, prm.get_bool("Allow implausible values"), file);
-    prm.leave_subsection();
+      check_plausibility(entries, scene.allow_implausible_values, file);
 
-    scene.name = prm.get("Name");
+    scene.name = lists.name;
     if (scene.name.empty() || scene.name.find('/') != std::string::npos)
       throw InputError(file, "Name", "must be a non-empty name without '/'");
 
-    prm.enter_subsection("Model");
-    scene.plane     = prm.get("Plane model") == "plane strain" ? material::PlaneModel::plane_strain :
-                                                                 material::PlaneModel::plane_stress;
-    scene.thickness = prm.get_double("Thickness");
     if (scene.thickness <= 0.0)
       throw InputError(file, "Model/Thickness", "must be positive");
-    scene.gravity       = prm.get_bool("Gravity");
-    scene.max_triangles = prm.get_double("Maximum triangles");
-    {
-      const auto g = dealii::Utilities::string_to_double(split_list(prm.get("Gravitational acceleration")));
-      scene.gravity_x = g[0], scene.gravity_y = g[1];
-    }
-    prm.leave_subsection();
 
-    prm.enter_subsection("Contact");
-    scene.contact.parse_parameters(prm, file, "Contact");
-    prm.leave_subsection();
+    scene.contact.check_parameters(file, "Contact");
 
-    prm.enter_subsection("Time");
-    scene.time.end_time              = prm.get_double("End time");
-    scene.time.time_step             = prm.get_double("Time step");
-    scene.time.safety_factor         = prm.get_double("Safety factor");
-    scene.time.energy_residual_bound = prm.get_double("Energy residual bound");
     if (scene.time.end_time <= 0.0)
       throw InputError(file, "Time/End time", "must be positive");
     if (scene.time.safety_factor <= 0.0)
       throw InputError(file, "Time/Safety factor", "must be positive");
-    prm.leave_subsection();
 
-    prm.enter_subsection("Output");
-    scene.output.directory        = prm.get("Directory");
-    scene.output.vtu_interval     = prm.get_double("VTU interval");
-    scene.output.history_interval = prm.get_double("History interval");
-    scene.output.checkpoint_interval = prm.get_double("Checkpoint interval");
-    scene.output.crack_pictures      = prm.get_bool("Crack pictures");
     if (scene.output.directory.empty())
       scene.output.directory = "output/" + scene.name;
-    prm.leave_subsection();
 
-    for (const auto &n : material_names)
+    for (unsigned int i = 0; i < names.materials.size(); ++i)
       {
-        prm.enter_subsection("Material " + n);
-        material::ElasticMaterial m;
-        m.name = n;
-        m.parse_parameters(prm, file, "Material " + n);
-        scene.materials.push_back(m);
-        material::ConcreteFracture fracture;
-        fracture.parse_parameters(prm, file, "Material " + n);
-        scene.fracture.push_back(fracture);
-        prm.leave_subsection();
+        const std::string section = "Material " + names.materials[i];
+        scene.materials[i].check_parameters(file, section);
+        scene.fracture[i].check_parameters(file, section);
       }
     std::vector<double> gmsh_triangles; // per body; 0 for rectangles
-    for (const auto &n : body_names)
+    for (unsigned int b = 0; b < names.bodies.size(); ++b)
       {
-        const std::string section = "Body " + n;
-        prm.enter_subsection(section);
-        Body body;
-        body.name = n;
-        const std::string material = prm.get("Material");
-        const auto it = std::find(material_names.begin(), material_names.end(), material);
-        if (it == material_names.end())
+        Body             &body     = scene.bodies[b];
+        const std::string section  = "Body " + body.name;
+        const std::string &material = body_materials[b];
+        const auto it = std::find(names.materials.begin(), names.materials.end(), material);
+        if (it == names.materials.end())
           throw InputError(file, section + "/Material",
                            "'" + material + "' is not one of the materials listed in 'Materials'");
-        body.material         = it - material_names.begin();
-        body.initial_velocity = prm.get("Initial velocity");
+        body.material = it - names.materials.begin();
         check_velocity_expression(body.initial_velocity, file, section + "/Initial velocity");
-        const std::string role = prm.get("Role");
-        body.role = role == "drop-weight"  ? BodyRole::drop_weight :
-                    role == "impact plate" ? BodyRole::impact_plate :
-                    role == "support"      ? BodyRole::support :
-                    role == "hold-down"    ? BodyRole::hold_down :
-                                             BodyRole::deformable;
-        body.mass = prm.get_double("Mass");
-        {
-          const std::string bearing = prm.get("Bearing");
-          body.bearing = bearing == "pin" ? Bearing::pin : bearing == "roller" ? Bearing::roller : Bearing::fixed;
-          if (body.bearing != Bearing::fixed && !body.supports())
-            throw InputError(file, section + "/Bearing",
-                             "a " + bearing + " bearing holds a support or a hold-down; this body's role is " +
-                               role);
-          const auto xy = dealii::Utilities::string_to_double(
-            dealii::Utilities::split_string_list(prm.get("Bearing point"), ','));
-          body.bearing_point = dealii::Point<2>(xy[0], xy[1]);
-          if (body.bearing != Bearing::fixed && where_set(file, section + "/Bearing point") == std::nullopt)
-            throw InputError(file, section + "/Bearing point",
-                             "missing: a " + bearing + " bearing needs the point at which the body is held");
-        }
+        const std::string &role    = name_of(role_names, body.role);
+        const std::string &bearing = name_of(bearing_names, body.bearing);
+        if (body.bearing != Bearing::fixed && !body.supports())
+          throw InputError(file, section + "/Bearing",
+                           "a " + bearing + " bearing holds a support or a hold-down; this body's role is " +
+                             role);
+        if (body.bearing != Bearing::fixed && where_set(file, section + "/Bearing point") == std::nullopt)
+          throw InputError(file, section + "/Bearing point",
+                           "missing: a " + bearing + " bearing needs the point at which the body is held");
         if (body.role == BodyRole::drop_weight && body.mass <= 0.0)
           throw InputError(file, section + "/Mass", "a drop-weight needs its mass (> 0 kg)");
         if (body.fixed() && scene.fracture[body.material].enabled)
@@ -611,36 +632,18 @@ namespace rc_fdem::app
         if (body.fixed() && body.mass > 0.0)
           throw InputError(file, section + "/Mass",
                            "a " + role + " is fixed in space; a mass means nothing for it");
-        body.mesh.parse_parameters(prm, file, scene.directory, section);
+        body.mesh.check_parameters(file, scene.directory, section);
         gmsh_triangles.push_back(body.mesh.kind == mesh::BodyMeshSource::Kind::gmsh ?
                                    check_gmsh_file(body.mesh.file, file, section + "/Mesh file") :
                                    0.0);
-        scene.bodies.push_back(body);
-        prm.leave_subsection();
       }
     check_triangle_count(scene, gmsh_triangles);
-    for (const auto &n : constraint_names)
-      {
-        const std::string section = "Constraint " + n;
-        prm.enter_subsection(section);
-        loading::Constraint c;
-        c.name = n;
-        c.parse_parameters(prm, body_names, file, section);
-        scene.constraints.push_back(c);
-        prm.leave_subsection();
-      }
-    for (const auto &n : probe_names)
-      {
-        const std::string section = "Probe " + n;
-        prm.enter_subsection(section);
-        output::Probe p;
-        p.name = n;
-        p.parse_parameters(prm, body_names, constraint_names, file, section);
-        scene.probes.push_back(p);
-        prm.leave_subsection();
-      }
-    scene.reinforcement = parse_reinforcement(prm, rebar_names, file);
-    scene.impacts       = parse_impact_sections(prm, n_impacts, file);
+    for (auto &c : scene.constraints)
+      c.check_parameters(names.bodies, file, "Constraint " + c.name);
+    for (auto &p : scene.probes)
+      p.check_parameters(names.bodies, names.constraints, file, "Probe " + p.name);
+    check_reinforcement(scene.reinforcement, names.reinforcement, file);
+    check_impact_sections(scene.impacts, names.n_impacts, file);
     resolve_impact_parts(scene);
     return scene;
   }

@@ -1,4 +1,5 @@
 #include <rc_fdem/base/input_error.h>
+#include <rc_fdem/base/parameter_binding.h>
 #include <rc_fdem/contact/contact_settings.h>
 
 
@@ -10,35 +11,34 @@ namespace rc_fdem::contact
   void
   ContactSettings::declare_parameters(dealii::ParameterHandler &prm)
   {
-    prm.declare_entry("Contact", "true", Bool(),
-                      "Bodies touch each other, and fragments of fracturing bodies touch "
-                      "(potential contact force, Coulomb friction). Only triangles on a free "
-                      "boundary or on a broken joint are searched; a scene of one body "
-                      "without fracture has no contact pass whatever this says.");
-    prm.declare_entry("Normal penalty", "0", Double(0.0),
-                      "Contact penalty p_n [Pa]: a flat contact of length L between triangles "
-                      "of heights H1, H2 over it has the stiffness 3 p_n t L (1/H1 + 1/H2). "
-                      "0: for each pair of bodies, the smaller Young's modulus of their materials.");
-    prm.declare_entry("Tangential penalty ratio", "1", Double(0.0),
-                      "Stiffness of the sticking friction spring of a contact, p_t = ratio "
-                      "p_n t [N/m] (t the thickness) [-].");
-    prm.declare_entry("Friction coefficient", "0", Double(0.0),
-                      "Coulomb friction coefficient mu of every contact [-]; 0: frictionless.");
-    prm.declare_entry("Detection buffer", "0", Double(0.0),
-                      "Enlargement of every box for the NBS search [m]; the search is redone "
-                      "when a node has moved half of it. 0: a quarter of the smallest edge "
-                      "of the triangles that can touch.");
+    add_parameter(prm, "Contact", enabled,
+                  "Bodies touch each other, and fragments of fracturing bodies touch "
+                  "(potential contact force, Coulomb friction). Only triangles on a free "
+                  "boundary or on a broken joint are searched; a scene of one body "
+                  "without fracture has no contact pass whatever this says.",
+                  Bool());
+    add_parameter(prm, "Normal penalty", normal_penalty,
+                  "Contact penalty p_n [Pa]: a flat contact of length L between triangles "
+                  "of heights H1, H2 over it has the stiffness 3 p_n t L (1/H1 + 1/H2). "
+                  "0: for each pair of bodies, the smaller Young's modulus of their materials.",
+                  Double(0.0));
+    add_parameter(prm, "Tangential penalty ratio", tangential_penalty_ratio,
+                  "Stiffness of the sticking friction spring of a contact, p_t = ratio "
+                  "p_n t [N/m] (t the thickness) [-].",
+                  Double(0.0));
+    add_parameter(prm, "Friction coefficient", friction_coefficient,
+                  "Coulomb friction coefficient mu of every contact [-]; 0: frictionless.",
+                  Double(0.0));
+    add_parameter(prm, "Detection buffer", buffer,
+                  "Enlargement of every box for the NBS search [m]; the search is redone "
+                  "when a node has moved half of it. 0: a quarter of the smallest edge "
+                  "of the triangles that can touch.",
+                  Double(0.0));
   }
 
   void
-  ContactSettings::parse_parameters(dealii::ParameterHandler &prm, const std::string &file,
-                                    const std::string &section)
+  ContactSettings::check_parameters(const std::string &file, const std::string &section) const
   {
-    enabled                  = prm.get_bool("Contact");
-    normal_penalty           = prm.get_double("Normal penalty");
-    tangential_penalty_ratio = prm.get_double("Tangential penalty ratio");
-    friction_coefficient     = prm.get_double("Friction coefficient");
-    buffer                   = prm.get_double("Detection buffer");
     if (friction_coefficient > 0.0 && tangential_penalty_ratio <= 0.0)
       throw InputError(file, section + "/Tangential penalty ratio",
                        "must be positive when the friction coefficient is (the sticking "

@@ -1,4 +1,5 @@
 #include <rc_fdem/base/input_error.h>
+#include <rc_fdem/base/parameter_binding.h>
 #include <rc_fdem/loading/constraint.h>
 
 namespace rc_fdem::loading
@@ -6,28 +7,18 @@ namespace rc_fdem::loading
   void
   Constraint::declare_parameters(dealii::ParameterHandler &prm)
   {
-    NodeSelector::declare_parameters(prm);
-    prm.declare_entry("Directions", "x, y",
-                      dealii::Patterns::MultipleSelection("x|y"),
-                      "Which velocity components are prescribed.");
-    prm.declare_entry("Velocity", "0, 0",
-                      dealii::Patterns::List(dealii::Patterns::Double(), 2, 2, ","),
-                      "Prescribed velocity x, y [m/s]; only the listed directions are used.");
+    selector.declare_parameters(prm);
+    add_flags(prm, "Directions", {{"x", &constrain_x}, {"y", &constrain_y}},
+              "Which velocity components are prescribed.");
+    add_pair(prm, "Velocity", velocity_x, velocity_y,
+             "Prescribed velocity x, y [m/s]; only the listed directions are used.");
   }
 
   void
-  Constraint::parse_parameters(dealii::ParameterHandler &prm,
-                               const std::vector<std::string> &body_names,
+  Constraint::check_parameters(const std::vector<std::string> &body_names,
                                const std::string &file, const std::string &section)
   {
-    selector.parse_parameters(prm, body_names, file, section);
-    const auto directions = dealii::Utilities::split_string_list(prm.get("Directions"), ',');
-    constrain_x = constrain_y = false;
-    for (const auto &d : directions)
-      (d == "x" ? constrain_x : constrain_y) = true;
-    const auto v = dealii::Utilities::string_to_double(
-      dealii::Utilities::split_string_list(prm.get("Velocity"), ','));
-    velocity_x = v[0], velocity_y = v[1];
+    selector.check_parameters(body_names, file, section);
   }
 
   void

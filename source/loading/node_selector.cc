@@ -1,4 +1,5 @@
 #include <rc_fdem/base/input_error.h>
+#include <rc_fdem/base/parameter_binding.h>
 #include <rc_fdem/loading/node_selector.h>
 
 #include <algorithm>
@@ -10,40 +11,29 @@ namespace rc_fdem::loading
 {
   namespace
   {
-    dealii::Point<2>
-    parse_point(const std::string &text)
-    {
-      const auto v = dealii::Utilities::string_to_double(dealii::Utilities::split_string_list(text, ','));
-      return {v[0], v[1]};
-    }
     const dealii::Patterns::List point_pattern(dealii::Patterns::Double(), 2, 2, ",");
   } // namespace
 
   void
   NodeSelector::declare_parameters(dealii::ParameterHandler &prm)
   {
-    prm.declare_entry("Selector", "box", dealii::Patterns::Selection("box|nearest vertex"),
-                      "How nodes are chosen, in the reference configuration: every node "
-                      "inside a box, or every copy of the mesh vertex nearest to a point.");
-    prm.declare_entry("Box lower corner", "0, 0", point_pattern, "Box: lower corner x, y [m].");
-    prm.declare_entry("Box upper corner", "0, 0", point_pattern, "Box: upper corner x, y [m].");
-    prm.declare_entry("Point", "0, 0", point_pattern, "Nearest vertex: the point x, y [m].");
-    prm.declare_entry("Body", "all", dealii::Patterns::Anything(),
-                      "Only nodes of this body (a name from 'Bodies'), or 'all'.");
+    add_selection(prm, "Selector", kind, {{"box", Kind::box}, {"nearest vertex", Kind::nearest_vertex}},
+                  "How nodes are chosen, in the reference configuration: every node "
+                  "inside a box, or every copy of the mesh vertex nearest to a point.");
+    add_parameter(prm, "Box lower corner", lower, "Box: lower corner x, y [m].", point_pattern);
+    add_parameter(prm, "Box upper corner", upper, "Box: upper corner x, y [m].", point_pattern);
+    add_parameter(prm, "Point", point, "Nearest vertex: the point x, y [m].", point_pattern);
+    add_parameter(prm, "Body", body_name,
+                  "Only nodes of this body (a name from 'Bodies'), or 'all'.",
+                  dealii::Patterns::Anything());
   }
 
   void
-  NodeSelector::parse_parameters(dealii::ParameterHandler       &prm,
-                                 const std::vector<std::string> &body_names,
+  NodeSelector::check_parameters(const std::vector<std::string> &body_names,
                                  const std::string              &file,
                                  const std::string              &section)
   {
-    kind  = prm.get("Selector") == "box" ? Kind::box : Kind::nearest_vertex;
-    lower = parse_point(prm.get("Box lower corner"));
-    upper = parse_point(prm.get("Box upper corner"));
-    point = parse_point(prm.get("Point"));
-    const std::string body_name = prm.get("Body");
-    body                        = -1;
+    body = -1;
     if (body_name != "all")
       {
         const auto it = std::find(body_names.begin(), body_names.end(), body_name);

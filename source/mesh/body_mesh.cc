@@ -1,4 +1,5 @@
 #include <rc_fdem/base/input_error.h>
+#include <rc_fdem/base/parameter_binding.h>
 #include <rc_fdem/mesh/body_mesh.h>
 
 #include <deal.II/base/exceptions.h>
@@ -35,36 +36,32 @@ namespace rc_fdem::mesh
   void
   BodyMeshSource::declare_parameters(dealii::ParameterHandler &prm)
   {
-    prm.declare_entry("Mesh", "rectangle", dealii::Patterns::Selection("rectangle|gmsh"),
-                      "Where the triangles come from: a generated rectangle (each "
-                      "square cell split into two triangles) or a Gmsh .msh file.");
-    prm.declare_entry("Lower left corner", "0, 0", point_pattern,
-                      "Rectangle: lower left corner x, y [m].");
+    add_selection(prm, "Mesh", kind, {{"rectangle", Kind::rectangle}, {"gmsh", Kind::gmsh}},
+                  "Where the triangles come from: a generated rectangle (each "
+                  "square cell split into two triangles) or a Gmsh .msh file.");
+    add_parameter(prm, "Lower left corner", lower_left, "Rectangle: lower left corner x, y [m].",
+                  point_pattern);
     // no default: a forgotten corner must not make a 1 x 1 m body
-    prm.declare_entry("Upper right corner", "", dealii::Patterns::Anything(),
-                      "Rectangle: upper right corner x, y [m] (required).");
-    prm.declare_entry("Element size", "0.1", dealii::Patterns::Double(0.0),
-                      "Rectangle: target side of the square cells that are split into "
-                      "two triangles [m]; the count per direction is rounded up.");
-    prm.declare_entry("Mesh file", "", dealii::Patterns::Anything(),
-                      "Gmsh: the .msh file (relative paths are taken from the scene "
-                      "file's folder). Only its triangles are used.");
-    prm.declare_entry("Offset", "0, 0", point_pattern,
-                      "Gmsh: shift x, y applied to the mesh read from the file [m].");
+    add_parameter(prm, "Upper right corner", upper_right_text,
+                  "Rectangle: upper right corner x, y [m] (required).",
+                  dealii::Patterns::Anything());
+    add_parameter(prm, "Element size", element_size,
+                  "Rectangle: target side of the square cells that are split into "
+                  "two triangles [m]; the count per direction is rounded up.",
+                  dealii::Patterns::Double(0.0));
+    add_parameter(prm, "Mesh file", file,
+                  "Gmsh: the .msh file (relative paths are taken from the scene "
+                  "file's folder). Only its triangles are used.",
+                  dealii::Patterns::Anything());
+    add_parameter(prm, "Offset", offset,
+                  "Gmsh: shift x, y applied to the mesh read from the file [m].", point_pattern);
   }
 
   void
-  BodyMeshSource::parse_parameters(dealii::ParameterHandler &prm,
-                                   const std::string        &scene_file,
-                                   const std::string        &scene_dir,
-                                   const std::string        &section)
+  BodyMeshSource::check_parameters(const std::string &scene_file,
+                                   const std::string &scene_dir,
+                                   const std::string &section)
   {
-    kind         = prm.get("Mesh") == "gmsh" ? Kind::gmsh : Kind::rectangle;
-    lower_left   = parse_point(prm.get("Lower left corner"));
-    const std::string upper_right_text = prm.get("Upper right corner");
-    element_size = prm.get_double("Element size");
-    offset       = parse_point(prm.get("Offset"));
-    file         = prm.get("Mesh file");
     if (kind == Kind::rectangle)
       {
         if (upper_right_text.find_first_not_of(" \t") == std::string::npos)

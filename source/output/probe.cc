@@ -1,4 +1,5 @@
 #include <rc_fdem/base/input_error.h>
+#include <rc_fdem/base/parameter_binding.h>
 #include <rc_fdem/output/probe.h>
 
 #include <algorithm>
@@ -8,36 +9,34 @@ namespace rc_fdem::output
   void
   Probe::declare_parameters(dealii::ParameterHandler &prm)
   {
-    loading::NodeSelector::declare_parameters(prm);
-    prm.declare_entry("Quantity", "displacement",
-                      dealii::Patterns::Selection("displacement|velocity|reaction"),
-                      "displacement [m] or velocity [m/s]: mean over the selected nodes; "
-                      "reaction [N]: force that a constraint exerts on its nodes.");
-    prm.declare_entry("Component", "y", dealii::Patterns::Selection("x|y"), "Direction.");
-    prm.declare_entry("Constraint", "", dealii::Patterns::Anything(),
-                      "Reaction: the constraint (a name from 'Constraints').");
+    selector.declare_parameters(prm);
+    add_selection(prm, "Quantity", quantity,
+                  {{"displacement", Quantity::displacement},
+                   {"velocity", Quantity::velocity},
+                   {"reaction", Quantity::reaction}},
+                  "displacement [m] or velocity [m/s]: mean over the selected nodes; "
+                  "reaction [N]: force that a constraint exerts on its nodes.");
+    add_selection(prm, "Component", component, {{"x", 0u}, {"y", 1u}}, "Direction.");
+    add_parameter(prm, "Constraint", constraint_name,
+                  "Reaction: the constraint (a name from 'Constraints').",
+                  dealii::Patterns::Anything());
   }
 
   void
-  Probe::parse_parameters(dealii::ParameterHandler &prm, const std::vector<std::string> &body_names,
+  Probe::check_parameters(const std::vector<std::string> &body_names,
                           const std::vector<std::string> &constraint_names,
                           const std::string &file, const std::string &section)
   {
-    const std::string q = prm.get("Quantity");
-    quantity  = q == "displacement" ? Quantity::displacement :
-                q == "velocity"     ? Quantity::velocity : Quantity::reaction;
-    component = prm.get("Component") == "x" ? 0 : 1;
     if (quantity == Quantity::reaction)
       {
-        const std::string c  = prm.get("Constraint");
-        const auto        it = std::find(constraint_names.begin(), constraint_names.end(), c);
+        const auto it = std::find(constraint_names.begin(), constraint_names.end(), constraint_name);
         if (it == constraint_names.end())
           throw InputError(file, section + "/Constraint",
-                           "'" + c + "' is not one of the constraints listed in 'Constraints'");
+                           "'" + constraint_name + "' is not one of the constraints listed in 'Constraints'");
         constraint = it - constraint_names.begin();
       }
     else
-      selector.parse_parameters(prm, body_names, file, section);
+      selector.check_parameters(body_names, file, section);
   }
 
   void

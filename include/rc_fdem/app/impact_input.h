@@ -53,17 +53,22 @@ namespace rc_fdem::app
   count_impact_subsections(const std::vector<std::string> &top_level_subsections,
                            const std::string &file);
 
-  /** Declares 'Impact sequence' and 'Impact 1' ... 'Impact <n>' (n = 0: the generic one, for the listing). */
+  /**
+   * Declares 'Impact sequence' and 'Impact 1' ... 'Impact <n>' (n = 0: the generic one,
+   * for the listing), bound to `in` and to one stage of it per impact (sized here; `in`
+   * must keep them where they are until the file is parsed).
+   */
   void
-  declare_impact_sections(dealii::ParameterHandler &prm, unsigned int n_impacts);
+  declare_impact_sections(dealii::ParameterHandler &prm, unsigned int n_impacts,
+                          ImpactSequenceInput &in);
 
   /**
-   * Reads them; throws InputError naming the file, the entry and the problem (missing
-   * mass, a speed that is not positive, a gap that is not positive, a stage without an
-   * end). Bodies and probes are checked by check_impact_roles().
+   * Checks the values read; throws InputError naming the file, the entry and the problem
+   * (missing mass, a speed that is not positive, a gap that is not positive, a stage
+   * without an end). Bodies and probes are checked by resolve_impact_parts().
    */
-  ImpactSequenceInput
-  parse_impact_sections(dealii::ParameterHandler &prm, unsigned int n_impacts, const std::string &file);
+  void
+  check_impact_sections(ImpactSequenceInput &in, unsigned int n_impacts, const std::string &file);
 
   struct Scene;
   /**

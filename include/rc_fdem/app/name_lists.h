@@ -1,7 +1,5 @@
 #pragma once
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <string>
 #include <vector>
 
@@ -12,9 +10,9 @@ namespace rc_fdem::app
   split_list(const std::string &list);
 
   /**
-   * The names of a list entry (e.g. 'Bodies'); throws InputError naming `file` and
-   * the entry if a name is listed twice.
+   * The names of the list entry `entry` (e.g. 'Bodies') as written, `list`; throws
+   * InputError naming `file` and the entry if a name is listed twice.
    */
   std::vector<std::string>
-  checked_names(dealii::ParameterHandler &prm, const std::string &entry, const std::string &file);
+  checked_names(const std::string &list, const std::string &entry, const std::string &file);
 } // namespace rc_fdem::app

@@ -11,11 +11,21 @@
 
 namespace rc_fdem::app
 {
+  /** The defaults of a scene's steel: E_s = 200 GPa and p = 2; the rest is required. */
+  inline rebar::SteelParameters
+  default_steel_parameters()
+  {
+    rebar::SteelParameters p;
+    p.elastic_modulus    = 200e9;
+    p.hardening_exponent = 2.0;
+    return p;
+  }
+
   /** One reinforcing steel: the steel law and the constants of the bar at a crack. */
   struct SteelInput
   {
     std::string            name;
-    rebar::SteelParameters law;
+    rebar::SteelParameters law = default_steel_parameters();
     double                 unloading_beta              = 1.0;   // beta of eq. 10
     double                 post_yield_slip_coefficient = 0.047; // c_pl, 1/MPa
   };
@@ -29,6 +39,7 @@ namespace rc_fdem::app
   struct BarLineInput
   {
     std::string  name;
+    std::string  steel_name; // the 'Steel' entry, resolved into `steel`
     unsigned int steel = 0;
     double       start_x = 0.0, start_y = 0.0, end_x = 0.0, end_y = 0.0; // m
     unsigned int copies = 1;
@@ -40,6 +51,7 @@ namespace rc_fdem::app
     double       foundation_coefficient = 0.8;    // c1 of the foundation modulus
     double       curvature_yield_weight = 1.0;    // weight of the yield reduction by curvature
     double       crack_spacing          = 0.0;    // l_cr of eqs. 12-13, m; 0: h / 2 per joint (paper)
+    std::string  probe_text;                      // the 'Strain probe' entry: empty, or 'x, y'
     bool         probe = false;                   // strain probe near (probe_x, probe_y)
     double       probe_x = 0.0, probe_y = 0.0;
 
@@ -54,9 +66,15 @@ namespace rc_fdem::app
     bool empty() const { return bars.empty(); }
   };
 
-  /** The two name lists 'Steels' and 'Bars' (pass 1 and pass 2 of read_scene). */
+  /** The two name lists 'Steels' and 'Bars' as written. */
+  struct ReinforcementLists
+  {
+    std::string steels, bars;
+  };
+
+  /** Declares the two lists (pass 1 and pass 2 of read_scene), bound to `lists`. */
   void
-  declare_reinforcement_lists(dealii::ParameterHandler &prm);
+  declare_reinforcement_lists(dealii::ParameterHandler &prm, ReinforcementLists &lists);
 
   /** Names read in pass 1, checked for duplicates. */
   struct ReinforcementNames
@@ -64,14 +82,19 @@ namespace rc_fdem::app
     std::vector<std::string> steels, bars;
   };
   ReinforcementNames
-  reinforcement_names(dealii::ParameterHandler &lists, const std::string &file);
+  reinforcement_names(const ReinforcementLists &lists, const std::string &file);
 
-  /** Declares 'Steel <name>' and 'Bar <name>' for every name (or for '<name>' in the doc). */
+  /**
+   * Declares 'Steel <name>' and 'Bar <name>' for every name (or for '<name>' in the doc),
+   * bound to one steel and one bar line of `in` per name (sized here; `in` must keep
+   * them where they are until the file is parsed).
+   */
   void
-  declare_reinforcement_sections(dealii::ParameterHandler &prm, const ReinforcementNames &names);
+  declare_reinforcement_sections(dealii::ParameterHandler &prm, const ReinforcementNames &names,
+                                 ReinforcementInput &in);
 
-  /** Reads and checks them; throws InputError naming file, entry and problem. */
-  ReinforcementInput
-  parse_reinforcement(dealii::ParameterHandler &prm, const ReinforcementNames &names,
+  /** Checks the values read and completes them; throws InputError naming file, entry and problem. */
+  void
+  check_reinforcement(ReinforcementInput &in, const ReinforcementNames &names,
                       const std::string &file);
 } // namespace rc_fdem::app

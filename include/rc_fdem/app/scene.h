@@ -97,11 +97,13 @@ namespace rc_fdem::app
   };
 
   /**
-   * Everything a scene file says, checked. Every part declares and reads its own
-   * subsection; the lists of bodies, materials, constraints and probes are read
-   * first, then a subsection is declared for each name and the file is read again,
-   * strictly: an unknown entry, a wrong type or a value out of range is an error
-   * naming the file, the line and the entry.
+   * Everything a scene file says, checked. Every part declares its own subsection,
+   * each entry bound to the member that holds its value (the member's initializer is
+   * the default), and then checks what it holds; the lists of bodies, materials,
+   * constraints and probes are read first, then a subsection is declared for each
+   * name (one object per name) and the file is read again, strictly: an unknown entry,
+   * a wrong type or a value out of range is an error naming the file, the line and the
+   * entry.
    */
   struct Scene
   {
@@ -114,6 +116,7 @@ namespace rc_fdem::app
     bool                 gravity   = false;
     double               gravity_x = 0.0, gravity_y = -9.81; // m/s^2
     double               max_triangles = 2e6; // cap on the triangle count, checked before meshing
+    bool                 allow_implausible_values = false; // 'Model/Allow implausible values'
     // 'Model/Allow implausible values': the values outside their ranges it let through
     std::vector<std::string> implausible_values_allowed;
 

@@ -19,12 +19,15 @@ namespace rc_fdem::contact
     double friction_coefficient     = 0.0; // mu, -
     double buffer                   = 0.0; // m; 0: a quarter of the smallest candidate edge
 
-    static void
+    /**
+     * Declares the entries of the current subsection, each bound to its member of this
+     * object (which must outlive the parsing); the initializers above are the defaults.
+     */
+    void
     declare_parameters(dealii::ParameterHandler &prm);
 
-    /** Reads the current subsection; `file` and `section` name the source in errors. */
+    /** Checks the values read; `file` and `section` name the source in errors. */
     void
-    parse_parameters(dealii::ParameterHandler &prm, const std::string &file,
-                     const std::string &section);
+    check_parameters(const std::string &file, const std::string &section) const;
   };
 } // namespace rc_fdem::contact

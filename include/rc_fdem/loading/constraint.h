@@ -21,11 +21,13 @@ namespace rc_fdem::loading
     double       velocity_x = 0.0, velocity_y = 0.0; // m/s
     std::vector<unsigned int> nodes;                  // filled by apply()
 
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    /** Declares the current subsection's entries, bound to this object's members. */
     void
-    parse_parameters(dealii::ParameterHandler &prm, const std::vector<std::string> &body_names,
-                     const std::string &file, const std::string &section);
+    declare_parameters(dealii::ParameterHandler &prm);
+    /** Checks the values read (the selector's body name); `section` names the source in errors. */
+    void
+    check_parameters(const std::vector<std::string> &body_names, const std::string &file,
+                     const std::string &section);
 
     /** Selects the nodes and fixes their velocity in `state`. */
     void

@@ -25,15 +25,19 @@ namespace rc_fdem::loading
     Kind             kind = Kind::box;
     dealii::Point<2> lower, upper; // box corners, m
     dealii::Point<2> point;        // for nearest_vertex, m
+    std::string      body_name = "all"; // the 'Body' entry, resolved into `body`
     int              body = -1;    // -1: every body
 
-    static void
+    /**
+     * Declares the entries of the current subsection, each bound to its member of this
+     * object (which must outlive the parsing); the initializers above are the defaults.
+     */
+    void
     declare_parameters(dealii::ParameterHandler &prm);
 
     /** `body_names` resolves the 'Body' entry; `section` names the source in errors. */
     void
-    parse_parameters(dealii::ParameterHandler       &prm,
-                     const std::vector<std::string> &body_names,
+    check_parameters(const std::vector<std::string> &body_names,
                      const std::string              &file,
                      const std::string              &section);
 

@@ -56,13 +56,18 @@ namespace rc_fdem::material
     double
     dilatational_wave_speed(const PlaneModel plane) const;
 
-    static void
+    /**
+     * Declares the entries of the current subsection, each bound to its member of this
+     * object (which must outlive the parsing); the initializers above are the defaults.
+     */
+    void
     declare_parameters(dealii::ParameterHandler &prm);
 
-    /** Reads the current subsection; `file` and `section` name the source in errors. */
+    /**
+     * Checks the values read and completes the derived ones; `file` and `section` name
+     * the source in errors.
+     */
     void
-    parse_parameters(dealii::ParameterHandler &prm,
-                     const std::string        &file,
-                     const std::string        &section);
+    check_parameters(const std::string &file, const std::string &section);
   };
 } // namespace rc_fdem::material

@@ -23,16 +23,23 @@ namespace rc_fdem::mesh
     double              element_size = 0.1;     // m
     std::string         file;                   // .msh file, resolved against the scene's folder
     dealii::Tensor<1,2> offset;                 // m, shift applied to a read mesh
+    std::string         upper_right_text;       // the entry as written (it has no default)
 
-    static void
+    /**
+     * Declares the entries of the current subsection, each bound to its member of this
+     * object (which must outlive the parsing); the initializers above are the defaults.
+     */
+    void
     declare_parameters(dealii::ParameterHandler &prm);
 
-    /** Reads the current subsection; relative mesh files are resolved against `scene_dir`. */
+    /**
+     * Checks the values read, reads the upper right corner and resolves a relative mesh
+     * file against `scene_dir`; `section` names the source in errors.
+     */
     void
-    parse_parameters(dealii::ParameterHandler &prm,
-                     const std::string        &scene_file,
-                     const std::string        &scene_dir,
-                     const std::string        &section);
+    check_parameters(const std::string &scene_file,
+                     const std::string &scene_dir,
+                     const std::string &section);
   };
 
   /** Triangles of all bodies, in one list, with the body of each. */

@@ -26,13 +26,16 @@ namespace rc_fdem::output
     Quantity                quantity  = Quantity::displacement;
     unsigned int            component = 1;
     loading::NodeSelector   selector;
+    std::string             constraint_name;  // the 'Constraint' entry, resolved into `constraint`
     int                     constraint = -1;  // for reaction
     std::vector<unsigned int> nodes;
 
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    /** Declares the current subsection's entries, bound to this object's members. */
     void
-    parse_parameters(dealii::ParameterHandler &prm, const std::vector<std::string> &body_names,
+    declare_parameters(dealii::ParameterHandler &prm);
+    /** Checks the values read and resolves the names; `section` names the source in errors. */
+    void
+    check_parameters(const std::vector<std::string> &body_names,
                      const std::vector<std::string> &constraint_names, const std::string &file,
                      const std::string &section);
     /** Selects the nodes; call once the mesh exists. */
