@@ -36,6 +36,21 @@ namespace rc_fdem::app
       std::vector<double>   stiffness; // N/m per node
     };
 
+    // the 'Contact' subsection, bound to Scene::contact
+    void
+    declare_contact_entries(dealii::ParameterHandler &prm, Scene &scene)
+    {
+      prm.enter_subsection("Contact");
+      scene.contact.declare_parameters(prm);
+      prm.leave_subsection();
+    }
+
+    void
+    check_contact_entries(Scene &scene)
+    {
+      scene.contact.check_parameters(scene.file, "Contact");
+    }
+
     std::unique_ptr<ForcePassBuilder>
     plan_contact_effect(const Scene &scene, const Model &model, const unsigned int n_threads)
     {
@@ -109,7 +124,7 @@ namespace rc_fdem::app
   force_pass_effects()
   {
     static const std::vector<ForcePassEffect> table = {
-      {"contact", &plan_contact_effect},
+      {"contact", &plan_contact_effect, &declare_contact_entries, &check_contact_entries},
       {"aggregate interlock", &plan_interlock_effect},
       {"bars", &plan_bar_effect},
     };

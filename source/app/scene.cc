@@ -1,3 +1,4 @@
+#include <rc_fdem/app/force_pass_effects.h>
 #include <rc_fdem/app/gmsh_check.h>
 #include <rc_fdem/app/name_lists.h>
 #include <rc_fdem/app/plausibility.h>
@@ -104,9 +105,10 @@ namespace rc_fdem::app
                "Acceleration of gravity x, y [m/s^2].");
       prm.leave_subsection();
 
-      prm.enter_subsection("Contact");
-      scene.contact.declare_parameters(prm);
-      prm.leave_subsection();
+      // the force-pass effects' own sections (contact's), in the table's order
+      for (const auto &effect : force_pass_effects())
+        if (effect.declare_entries)
+          effect.declare_entries(prm, scene);
 
       prm.enter_subsection("Time");
       add_parameter(prm, "End time", scene.time.end_time, "Simulated time [s].",
@@ -585,7 +587,9 @@ namespace rc_fdem::app
     if (scene.thickness <= 0.0)
       throw InputError(file, "Model/Thickness", "must be positive");
 
-    scene.contact.check_parameters(file, "Contact");
+    for (const auto &effect : force_pass_effects())
+      if (effect.check_entries)
+        effect.check_entries(scene);
 
     if (scene.time.end_time <= 0.0)
       throw InputError(file, "Time/End time", "must be positive");

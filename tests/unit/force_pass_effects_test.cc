@@ -1,9 +1,13 @@
 // ctest-labels: unit contact rebar
 // The table of force-pass effects (app/force_pass_effects.h): a scene gets the passes it
-// asks for, in the table's order (the order their loads are summed in), and nothing else.
+// asks for, in the table's order (the order their loads are summed in), and nothing else;
+// a row declares the effect's own global entries.
 #include <rc_fdem/app/force_pass_effects.h>
 #include <rc_fdem/app/model.h>
 #include <rc_fdem/app/scene.h>
+#include <rc_fdem/base/input_error.h>
+
+#include <deal.II/base/parameter_handler.h>
 
 #include <gtest/gtest.h>
 
@@ -58,4 +62,26 @@ TEST(ForcePassEffects, AnElasticBodyAloneGetsNoPassAndNoLoadArrays)
   EXPECT_TRUE(model.force_passes.empty());
   EXPECT_EQ(model.rebar, nullptr);
   EXPECT_TRUE(model.loads.fx.empty());
+}
+
+// A row may declare the effect's own global entries: contact's 'Contact' subsection,
+// bound to Scene::contact; interlock and bars have theirs in other sections.
+TEST(ForcePassEffects, TheContactRowDeclaresTheContactSection)
+{
+  const auto &table = app::force_pass_effects();
+  ASSERT_EQ(table.size(), 3u);
+  ASSERT_NE(table[0].declare_entries, nullptr);
+  ASSERT_NE(table[0].check_entries, nullptr);
+  EXPECT_EQ(table[1].declare_entries, nullptr);
+  EXPECT_EQ(table[2].declare_entries, nullptr);
+
+  app::Scene               scene;
+  dealii::ParameterHandler prm;
+  table[0].declare_entries(prm, scene);
+  prm.parse_input_from_string("subsection Contact\n  set Friction coefficient = 0.4\nend\n");
+  EXPECT_EQ(scene.contact.friction_coefficient, 0.4);
+  table[0].check_entries(scene);
+
+  prm.parse_input_from_string("subsection Contact\n  set Tangential penalty ratio = 0\nend\n");
+  EXPECT_THROW(table[0].check_entries(scene), InputError);
 }
