@@ -193,6 +193,22 @@ namespace rc_fdem::app
       unsigned int             n_impacts = 0;
     };
 
+    /** One object per name in `items`, each declaring its subsection '<prefix><name>'. */
+    template <typename Item>
+    void
+    declare_named_sections(ParameterHandler &prm, const std::string &prefix,
+                           const std::vector<std::string> &names, std::vector<Item> &items)
+    {
+      items.resize(names.size());
+      for (unsigned int i = 0; i < names.size(); ++i)
+        {
+          items[i].name = names[i];
+          prm.enter_subsection(prefix + names[i]);
+          items[i].declare_parameters(prm);
+          prm.leave_subsection();
+        }
+    }
+
     /**
      * Declares every entry of a scene, bound to `scene`: one material, body, constraint,
      * probe, steel, bar line and impact per name (the vectors are sized here and must
@@ -224,22 +240,8 @@ namespace rc_fdem::app
           declare_body(prm, scene.bodies[i], body_materials[i]);
           prm.leave_subsection();
         }
-      scene.constraints.resize(names.constraints.size());
-      for (unsigned int i = 0; i < names.constraints.size(); ++i)
-        {
-          scene.constraints[i].name = names.constraints[i];
-          prm.enter_subsection("Constraint " + names.constraints[i]);
-          scene.constraints[i].declare_parameters(prm);
-          prm.leave_subsection();
-        }
-      scene.probes.resize(names.probes.size());
-      for (unsigned int i = 0; i < names.probes.size(); ++i)
-        {
-          scene.probes[i].name = names.probes[i];
-          prm.enter_subsection("Probe " + names.probes[i]);
-          scene.probes[i].declare_parameters(prm);
-          prm.leave_subsection();
-        }
+      declare_named_sections(prm, "Constraint ", names.constraints, scene.constraints);
+      declare_named_sections(prm, "Probe ", names.probes, scene.probes);
       declare_reinforcement_sections(prm, names.reinforcement, scene.reinforcement);
       declare_impact_sections(prm, names.n_impacts, scene.impacts);
     }
