@@ -1,5 +1,4 @@
 #include <rc_fdem/app/effects_report.h>
-#include <rc_fdem/contact/contact_pass.h>
 
 #include <algorithm>
 #include <cstdarg>
@@ -107,10 +106,7 @@ namespace rc_fdem::app
           out += format("; aggregate interlock (aggregate %g m)", f.aggregate_size);
         out += '\n';
       }
-    bool contact = false;
-    for (const auto &p : model.force_passes)
-      contact = contact || dynamic_cast<const contact::ContactPass *>(p.get()) != nullptr;
-    if (contact)
+    if (model.contact)
       out += format("    contact: normal penalty %s, friction coefficient %g%s\n",
                     scene.contact.normal_penalty > 0.0 ?
                       format("%.4g Pa", scene.contact.normal_penalty).c_str() :

@@ -26,9 +26,11 @@ namespace rc_fdem::app
       }
 
       std::unique_ptr<ForcePass>
-      build(Model &) override
+      build(Model &model) override
       {
-        return std::make_unique<contact::ContactPass>(std::move(setup));
+        auto pass     = std::make_unique<contact::ContactPass>(std::move(setup));
+        model.contact = pass.get(); // the forces between bodies (impact sequence, report)
+        return pass;
       }
 
     private:

@@ -80,9 +80,7 @@ namespace rc_fdem::app
     , dt(dt)
     , input(scene.impacts)
   {
-    for (const auto &p : model.force_passes)
-      if (const auto *c = dynamic_cast<const contact::ContactPass *>(p.get()))
-        contact = c;
+    contact = model.contact;
     const auto &body_of = model.mesh.triangle_body;
     const unsigned int n_tri = model.mesh.n_triangles;
     for (unsigned int a = 0; a < 3; ++a)

@@ -17,6 +17,11 @@
 #include <memory>
 #include <vector>
 
+namespace rc_fdem::contact
+{
+  class ContactPass;
+}
+
 namespace rc_fdem::app
 {
   /**
@@ -41,6 +46,9 @@ namespace rc_fdem::app
     std::vector<std::unique_ptr<ForcePass>> force_passes;
     NodalLoads                              loads; // sized only when there are passes
     rebar::RebarPass *rebar = nullptr; // the bars' pass among force_passes, for output; none: nullptr
+    // the contact pass among force_passes (forces between bodies, for the impact
+    // sequence and the report); none: nullptr
+    const contact::ContactPass *contact = nullptr;
 
     bool             damping = false;
     bool             gravity = false;
