@@ -80,7 +80,6 @@ namespace rc_fdem::app
     , dt(dt)
     , input(scene.impacts)
   {
-    contact = model.contact;
     const auto &body_of = model.mesh.triangle_body;
     const unsigned int n_tri = model.mesh.n_triangles;
     for (unsigned int a = 0; a < 3; ++a)
@@ -111,16 +110,16 @@ namespace rc_fdem::app
   {
     // as the forces: downward on the plate, upward on the supports
     impulses.assign(1 + support_bodies.size(), 0.0);
-    if (!contact)
+    if (!model.contact)
       return;
     double ix, iy;
-    contact->impulse_between(input.drop_weight, input.plate, ix, iy);
+    model.contact->impulse_between(input.drop_weight, input.plate, ix, iy);
     impulses[0] = -iy;
     for (unsigned int s = 0; s < support_bodies.size(); ++s)
       for (unsigned int b = 0; b < scene.bodies.size(); ++b)
         if (b != support_bodies[s])
           {
-            contact->impulse_between(b, support_bodies[s], ix, iy);
+            model.contact->impulse_between(b, support_bodies[s], ix, iy);
             impulses[1 + s] -= iy;
           }
   }
@@ -324,10 +323,10 @@ namespace rc_fdem::app
     if (const double down = -midspan_displacement(); down > open.peak_midspan_displacement)
       open.peak_midspan_displacement = down, open.time_of_peak = t - open.start_time;
     double impact_force = 0.0;
-    if (contact)
+    if (model.contact)
       {
         double fx, fy;
-        contact->force_between(input.drop_weight, input.plate, fx, fy);
+        model.contact->force_between(input.drop_weight, input.plate, fx, fy);
         impact_force = -fy;
         for (const unsigned int support : support_bodies)
           {
@@ -335,14 +334,14 @@ namespace rc_fdem::app
             for (unsigned int b = 0; b < scene.bodies.size(); ++b)
               if (b != support)
                 {
-                  contact->force_between(b, support, fx, fy);
+                  model.contact->force_between(b, support, fx, fy);
                   reaction -= fy;
                 }
             open.peak_support_reaction = std::max(open.peak_support_reaction, reaction);
           }
       }
     open.peak_impact_force = std::max(open.peak_impact_force, impact_force);
-    if (contact)
+    if (model.contact)
       {
         // the means over the last load-cell interval: (I(t) - I(t - interval)) / interval
         std::vector<double> &now = impulses_now;

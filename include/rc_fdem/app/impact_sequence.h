@@ -14,10 +14,6 @@ namespace rc_fdem
 {
   class ExplicitSolver;
 }
-namespace rc_fdem::contact
-{
-  class ContactPass;
-}
 
 namespace rc_fdem::app
 {
@@ -181,7 +177,6 @@ namespace rc_fdem::app
     Model                      &model;
     double                      dt;
     const ImpactSequenceInput  &input;
-    const contact::ContactPass *contact = nullptr;
     loading::SettlingDamping    settling;
 
     std::vector<unsigned int> weight_nodes, plate_nodes, support_bodies;
