@@ -1,28 +1,13 @@
+#include <rc_fdem/app/effects.h>
 #include <rc_fdem/app/effects_report.h>
+#include <rc_fdem/base/text_format.h>
 
-#include <algorithm>
-#include <cstdarg>
-#include <cstdio>
 #include <string>
 
 namespace rc_fdem::app
 {
   namespace
   {
-    std::string
-    format(const char *pattern, ...) __attribute__((format(printf, 1, 2)));
-
-    std::string
-    format(const char *pattern, ...)
-    {
-      char    buffer[512];
-      va_list args;
-      va_start(args, pattern);
-      std::vsnprintf(buffer, sizeof buffer, pattern, args);
-      va_end(args);
-      return buffer;
-    }
-
     const char *
     role_name(const BodyRole role)
     {
@@ -63,72 +48,9 @@ namespace rc_fdem::app
                       m.poisson_ratio, m.density,
                       b.mass > 0.0 ? format(", mass %g kg", b.mass).c_str() : "");
       }
-    for (unsigned int i = 0; i < scene.materials.size(); ++i)
-      {
-        const auto &m = scene.materials[i];
-        if (m.viscous_damping > 0.0)
-          out += format("    viscous damping: %s %g Pa s\n", m.name.c_str(), m.viscous_damping);
-        if (!(m.element_damping_ratio > 0.0))
-          continue;
-        // the viscosities the ratio gave this material's triangles
-        double       lowest = 0.0, highest = 0.0, sum = 0.0;
-        unsigned int count  = 0;
-        for (unsigned int e = 0; e < model.triangles.n_triangles; ++e)
-          {
-            if (scene.bodies[model.mesh.triangle_body[e]].material != i)
-              continue;
-            const double eta = model.triangles.viscosity[e];
-            lowest = count == 0 ? eta : std::min(lowest, eta);
-            highest = std::max(highest, eta), sum += eta, ++count;
-          }
-        if (count > 0)
-          out += format("    viscous damping: %s, %g of critical in each triangle's highest mode "
-                        "(eta %.3g to %.3g Pa s, mean %.3g)\n",
-                        m.name.c_str(), m.element_damping_ratio, lowest, highest, sum / count);
-      }
-    if (scene.gravity)
-      out += format("    gravity: (%g, %g) m/s^2\n", scene.gravity_x, scene.gravity_y);
-    for (unsigned int i = 0; i < scene.materials.size(); ++i)
-      {
-        const auto &f = scene.fracture[i];
-        if (!f.enabled)
-          continue;
-        out += format("    fracture of %s: tensile strength %.4g Pa, cohesion %.4g Pa, friction %g, "
-                      "G_I %g J/m^2, G_II %g J/m^2%s%s",
-                      scene.materials[i].name.c_str(), f.tensile_strength, f.cohesion,
-                      f.friction_coefficient, f.fracture_energy_mode_I, f.fracture_energy_mode_II,
-                      f.shear_softening ? "" : ", no shear softening",
-                      f.cyclic ? format(", cyclic (reload ratio %g)", f.reload_stiffness_ratio).c_str() : "");
-        if (f.strain_rate_effect)
-          out += format("; rate effect (f'c %.4g Pa, factor up to %g)", f.compressive_strength,
-                        f.max_strength_factor);
-        if (f.aggregate_interlock)
-          out += format("; aggregate interlock (aggregate %g m)", f.aggregate_size);
-        out += '\n';
-      }
-    if (model.contact)
-      out += format("    contact: normal penalty %s, friction coefficient %g%s\n",
-                    scene.contact.normal_penalty > 0.0 ?
-                      format("%.4g Pa", scene.contact.normal_penalty).c_str() :
-                      "from the smaller Young's modulus of each pair",
-                    scene.contact.friction_coefficient,
-                    scene.contact.friction_coefficient > 0.0 ? " (Coulomb friction)" : " (no friction)");
-    if (!scene.reinforcement.empty())
-      {
-        out += format("    bars: %zu line(s) of", scene.reinforcement.bars.size());
-        for (const auto &b : scene.reinforcement.bars)
-          out += format(" %s (%u x %g mm, %s%s, crack spacing %s)%s", b.name.c_str(), b.count,
-                        b.diameter * 1e3, scene.reinforcement.steels[b.steel].name.c_str(),
-                        b.copies > 1 ? format(", %u copies", b.copies).c_str() : "",
-                        b.crack_spacing > 0.0 ? format("%g m", b.crack_spacing).c_str() :
-                                                "h / 2 per joint, the paper's: mesh-dependent",
-                        &b == &scene.reinforcement.bars.back() ? "" : ",");
-        out += "; steels";
-        for (const auto &s : scene.reinforcement.steels)
-          out += format(" %s (E %.4g Pa, f_y %.4g Pa, f_u %.4g Pa)", s.name.c_str(),
-                        s.law.elastic_modulus, s.law.yield_stress, s.law.ultimate_stress);
-        out += '\n';
-      }
+    // every other effect the scene asks for, in the table's order (effects.h)
+    for (const Effect &effect : effects())
+      out += effect.describe(scene, model);
     if (!scene.impacts.stages.empty())
       {
         out += format("    impact sequence: %zu impacts (doc/impact_sequences.md):", scene.impacts.stages.size());

@@ -1,8 +1,6 @@
 #include <rc_fdem/app/body_overlap.h>
-#include <rc_fdem/app/force_pass_effects.h>
+#include <rc_fdem/app/effects.h>
 #include <rc_fdem/app/model.h>
-#include <rc_fdem/bulk/element_damping.h>
-#include <rc_fdem/bulk/shape_gradients.h>
 #include <rc_fdem/base/input_error.h>
 
 #include <deal.II/base/function_parser.h>
@@ -64,17 +62,6 @@ namespace rc_fdem::app
           const double density = body.mass > 0.0 ?
                                    body.mass / (body_area[mesh.triangle_body[e]] * scene.thickness) :
                                    m.density;
-          t.viscosity[e] = m.viscous_damping;
-          if (m.element_damping_ratio > 0.0)
-            {
-              double grad[3][2];
-              bulk::shape_gradients(t, e, grad);
-              const auto mode = bulk::triangle_highest_mode(grad, t.lambda[e], t.mu[e], t.volume[e],
-                                                            density * t.volume[e] / 3.0);
-              t.viscosity[e] = bulk::viscosity_for_damping_ratio(mode, m.element_damping_ratio);
-            }
-          if (m.damped())
-            model.damping = true;
           for (const unsigned int i : {i0, i1, i2})
             {
               model.state.mass[i]           = density * t.volume[e] / 3.0;
@@ -128,114 +115,6 @@ namespace rc_fdem::app
           model.bond_law.tangential_stiffness[j] = m.joint_tangential_penalty / J.element_size[j];
         }
       model.slots.resize(J.n_joints > 0 ? n : 0);
-    }
-
-    // The scene entry that a message of the concrete joint law's set-up is about.
-    std::string
-    fracture_entry(const std::string &message)
-    {
-      const std::pair<const char *, const char *> names[] = {
-        {"mode-I fracture energy", "Fracture energy mode I"},
-        {"mode-II fracture energy", "Fracture energy mode II"},
-        {"tensile strength", "Tensile strength"},
-        {"cohesion", "Cohesion"},
-        {"friction", "Friction coefficient"},
-        {"normal penalty", "Joint normal penalty"},
-        {"tangential penalty", "Joint tangential penalty"},
-        {"max strength factor", "Maximum strength factor"},
-        {"reload stiffness", "Reload stiffness ratio"},
-        {"compressive strength", "Compressive strength"},
-        {"aggregate size", "Aggregate size"},
-        {"max strain rate", "Maximum strain rate"}};
-      for (const auto &[key, entry] : names)
-        if (message.find(key) != std::string::npos)
-          return entry;
-      return "Fracture";
-    }
-
-    /**
-     * Moves the joints of fracturing materials out of the elastic set into one
-     * concrete group per material, keeping the order. A scene without fracture
-     * leaves the elastic set exactly as it was built.
-     */
-    void
-    build_fracture_groups(const Scene &scene, Model &model)
-    {
-      std::vector<int> group_of_material(scene.materials.size(), -1);
-      for (unsigned int m = 0; m < scene.materials.size(); ++m)
-        if (scene.fracture[m].enabled)
-          {
-            group_of_material[m] = model.fracture_groups.size();
-            model.fracture_groups.emplace_back();
-            model.fracture_groups.back().material_name = scene.materials[m].name;
-          }
-      if (model.fracture_groups.empty())
-        return;
-
-      const joints::JointSet all  = model.joints;
-      const auto             bond = model.bond_law;
-      joints::JointSet      &E    = model.joints;
-      E = joints::JointSet{};
-      model.bond_law = joints::ElasticBondLaw{};
-      for (unsigned int j = 0; j < all.n_joints; ++j)
-        {
-          const unsigned int material =
-            scene.bodies[model.mesh.triangle_body[model.mesh.joints[j].triangle_a]].material;
-          if (group_of_material[material] < 0)
-            {
-              E.push_back(all, j);
-              model.bond_law.normal_stiffness.push_back(bond.normal_stiffness[j]);
-              model.bond_law.tangential_stiffness.push_back(bond.tangential_stiffness[j]);
-              continue;
-            }
-          auto &g = model.fracture_groups[group_of_material[material]];
-          g.joints.push_back(all, j);
-          g.mesh_joint.push_back(j);
-        }
-
-      for (unsigned int m = 0; m < scene.materials.size(); ++m)
-        {
-          if (group_of_material[m] < 0)
-            continue;
-          const auto &f       = scene.fracture[m];
-          const auto &elastic = scene.materials[m];
-          auto       &g       = model.fracture_groups[group_of_material[m]];
-          g.points.assign(2 * g.joints.n_joints);
-          joints::ConcreteJointProperties in;
-          in.tensile_strength        = f.tensile_strength;
-          in.cohesion                = f.cohesion;
-          in.friction_coefficient    = f.friction_coefficient;
-          in.fracture_energy_mode_I  = f.fracture_energy_mode_I;
-          in.fracture_energy_mode_II = f.fracture_energy_mode_II;
-          in.normal_penalty          = elastic.joint_normal_penalty;
-          in.tangential_penalty      = elastic.joint_tangential_penalty;
-          in.max_strength_factor     = f.strain_rate_effect ? f.max_strength_factor : 1.0;
-          in.reload_stiffness_ratio  = f.cyclic ? f.reload_stiffness_ratio : 1.0;
-          in.max_element_size        = 0.0;
-          for (const double h : g.joints.element_size)
-            in.max_element_size = std::max(in.max_element_size, h);
-          if (g.joints.n_joints == 0) // no joint to check the energies against
-            in.max_element_size = 1e-300;
-          const std::string section = "Material " + elastic.name + "/";
-          try
-            {
-              g.law = joints::make_concrete_joint_parameters(in);
-              if (f.strain_rate_effect)
-                g.dif = joints::make_tensile_dif_parameters(f.compressive_strength, f.max_strain_rate);
-              g.aggregate_interlock = f.aggregate_interlock;
-              if (f.aggregate_interlock)
-                g.interlock = joints::make_aggregate_interlock_parameters(f.compressive_strength,
-                                                                          f.aggregate_size);
-            }
-          catch (const std::invalid_argument &e)
-            {
-              throw InputError(scene.file, section + fracture_entry(e.what()), e.what());
-            }
-          g.max_factor_rate    = f.max_factor_rate;
-          g.shear_softening    = f.shear_softening;
-          g.strain_rate_effect = f.strain_rate_effect;
-          g.select_passes();
-        }
     }
 
     /**
@@ -361,26 +240,27 @@ namespace rc_fdem::app
           check_snap_distance(p.selector, p.nodes, model, scene.file, "Probe " + p.name);
       }
 
-    model.gravity   = scene.gravity;
-    model.gravity_x = scene.gravity ? scene.gravity_x : 0.0;
-    model.gravity_y = scene.gravity ? scene.gravity_y : 0.0;
-    // the force passes the scene asks for (force_pass_effects.h), each adding its
-    // stiffness for dt_critical, built once the fracture groups exist
-    std::vector<std::unique_ptr<ForcePassBuilder>> planned;
-    ForcePassStiffness                             stiffness;
-    for (const ForcePassEffect &effect : force_pass_effects())
+    // the effects the scene asks for (effects.h): each prepares its part of the model
+    // and adds its stiffness for dt_critical, and is built once the bound is known, in
+    // the table's order (fracture before the force passes, which follow its groups)
+    std::vector<std::unique_ptr<EffectBuilder>> planned;
+    EffectStiffness                             stiffness;
+    for (const Effect &effect : effects())
       if (auto builder = effect.plan(scene, model, n_threads))
-        builder->add_stiffness(stiffness), planned.push_back(std::move(builder));
+        {
+          builder->prepare(model);
+          builder->add_stiffness(stiffness);
+          planned.push_back(std::move(builder));
+        }
     model.critical = critical_time_step(model.triangles, model.joints,
                                         model.bond_law.normal_stiffness,
                                         model.bond_law.tangential_stiffness, model.state,
                                         model.mesh.reference_x, model.mesh.reference_y,
                                         stiffness.per_node.empty() ? nullptr : &stiffness.per_node,
                                         stiffness.rank_one.empty() ? nullptr : &stiffness.rank_one, n_threads);
-    // after dt_critical, which takes every joint's initial (penalty) stiffness
-    build_fracture_groups(scene, model);
     for (auto &builder : planned)
-      model.force_passes.push_back(builder->build(model));
+      if (auto pass = builder->build(model))
+        model.force_passes.push_back(std::move(pass));
     if (!model.force_passes.empty())
       model.loads.resize(model.mesh.n_nodes());
     return model;

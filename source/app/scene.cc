@@ -1,4 +1,4 @@
-#include <rc_fdem/app/force_pass_effects.h>
+#include <rc_fdem/app/effects.h>
 #include <rc_fdem/app/gmsh_check.h>
 #include <rc_fdem/app/name_lists.h>
 #include <rc_fdem/app/plausibility.h>
@@ -105,8 +105,8 @@ namespace rc_fdem::app
                "Acceleration of gravity x, y [m/s^2].");
       prm.leave_subsection();
 
-      // the force-pass effects' own sections (contact's), in the table's order
-      for (const auto &effect : force_pass_effects())
+      // the effects' own sections (contact's), in the table's order
+      for (const auto &effect : effects())
         if (effect.declare_entries)
           effect.declare_entries(prm, scene);
 
@@ -589,7 +589,7 @@ namespace rc_fdem::app
     if (scene.thickness <= 0.0)
       throw InputError(file, "Model/Thickness", "must be positive");
 
-    for (const auto &effect : force_pass_effects())
+    for (const auto &effect : effects())
       if (effect.check_entries)
         effect.check_entries(scene);
 

@@ -209,7 +209,7 @@ namespace rc_fdem::app
   Simulation::make_solver(ActiveRun &run)
   {
     Model                   &m = the_model;
-    // The loads are summed in the order of the effects' table (force_pass_effects.h:
+    // The loads are summed in the order of the effects' table (effects.h:
     // contact, interlock, bars), then the settling damping (in the triangle pass); another
     // order moves the last bits.
     std::vector<ForcePass *> passes;

@@ -41,7 +41,7 @@ namespace rc_fdem::app
     NodalState             state;
     std::vector<loading::Constraint> constraints;
     std::vector<output::Probe>       probes;
-    // effects that add nodal forces, in the order of force_pass_effects() (the order
+    // effects that add nodal forces, in the order of effects() (the order
     // their loads are summed in); empty: none run
     std::vector<std::unique_ptr<ForcePass>> force_passes;
     NodalLoads                              loads; // sized only when there are passes
@@ -50,7 +50,7 @@ namespace rc_fdem::app
     // sequence and the report); none: nullptr
     const contact::ContactPass *contact = nullptr;
 
-    bool             damping = false;
+    bool             damping = false; // set by the viscous-damping effect (effects.h), as gravity
     bool             gravity = false;
     double           gravity_x = 0.0, gravity_y = 0.0;
     CriticalTimeStep critical{};
