@@ -12,37 +12,48 @@ namespace rc_fdem::app
 {
   namespace
   {
-    // viscous damping of the triangles (paper eq. 1's damping term): a variant of the
-    // solver's triangle kernel, which the viscosities select
-    class DampingBuilder final : public EffectBuilder
+    // An effect the solver runs inside its own passes (a kernel variant that the model's
+    // data select, or the fracture groups beside the joint blocks): it sets its part of
+    // the model before dt_critical (prepare), after it (build), or both, and adds no pass.
+    class ModelPartBuilder final : public EffectBuilder
     {
     public:
-      explicit DampingBuilder(const Scene &scene)
+      using Part = void (*)(const Scene &, Model &);
+
+      ModelPartBuilder(const Scene &scene, const Part before_bound, const Part after_bound)
         : scene(scene)
+        , before_bound(before_bound)
+        , after_bound(after_bound)
       {}
 
       void
       prepare(Model &model) override
       {
-        set_triangle_viscosities(scene, model);
+        if (before_bound)
+          before_bound(scene, model);
       }
 
       std::unique_ptr<ForcePass>
-      build(Model &) override
+      build(Model &model) override
       {
+        if (after_bound)
+          after_bound(scene, model);
         return nullptr;
       }
 
     private:
       const Scene &scene;
+      Part         before_bound, after_bound;
     };
 
+    // viscous damping of the triangles (paper eq. 1's damping term): a variant of the
+    // solver's triangle kernel, which the viscosities select
     std::unique_ptr<EffectBuilder>
     plan_damping_effect(const Scene &scene, const Model &, unsigned int)
     {
       for (const auto &m : scene.materials)
         if (m.damped())
-          return std::make_unique<DampingBuilder>(scene);
+          return std::make_unique<ModelPartBuilder>(scene, &set_triangle_viscosities, nullptr);
       return nullptr;
     }
 
@@ -77,36 +88,18 @@ namespace rc_fdem::app
     }
 
     // gravity on every free node: a variant of the solver's triangle kernel
-    class GravityBuilder final : public EffectBuilder
+    void
+    set_gravity(const Scene &scene, Model &model)
     {
-    public:
-      GravityBuilder(const double gx, const double gy)
-        : gx(gx)
-        , gy(gy)
-      {}
-
-      void
-      prepare(Model &model) override
-      {
-        model.gravity = true, model.gravity_x = gx, model.gravity_y = gy;
-      }
-
-      std::unique_ptr<ForcePass>
-      build(Model &) override
-      {
-        return nullptr;
-      }
-
-    private:
-      double gx, gy; // m/s^2
-    };
+      model.gravity = true, model.gravity_x = scene.gravity_x, model.gravity_y = scene.gravity_y;
+    }
 
     std::unique_ptr<EffectBuilder>
     plan_gravity_effect(const Scene &scene, const Model &, unsigned int)
     {
       if (!scene.gravity)
         return nullptr;
-      return std::make_unique<GravityBuilder>(scene.gravity_x, scene.gravity_y);
+      return std::make_unique<ModelPartBuilder>(scene, &set_gravity, nullptr);
     }
 
     std::string
@@ -118,30 +111,12 @@ namespace rc_fdem::app
     // fracture of the joints (paper 2.3): one concrete group per fracturing material,
     // which the solver runs beside the elastic joint blocks; built after dt_critical,
     // which takes every joint's initial penalty stiffness
-    class FractureBuilder final : public EffectBuilder
-    {
-    public:
-      explicit FractureBuilder(const Scene &scene)
-        : scene(scene)
-      {}
-
-      std::unique_ptr<ForcePass>
-      build(Model &model) override
-      {
-        build_fracture_groups(scene, model);
-        return nullptr;
-      }
-
-    private:
-      const Scene &scene;
-    };
-
     std::unique_ptr<EffectBuilder>
     plan_fracture_effect(const Scene &scene, const Model &, unsigned int)
     {
       for (const auto &f : scene.fracture)
         if (f.enabled)
-          return std::make_unique<FractureBuilder>(scene);
+          return std::make_unique<ModelPartBuilder>(scene, nullptr, &build_fracture_groups);
       return nullptr;
     }
 
