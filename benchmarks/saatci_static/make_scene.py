@@ -28,6 +28,10 @@ plate_half = 0.15        # 300 mm plate, half of it in the half model
 stirrup_spacing = specimen["stirrup_spacing"]
 stirrup_c_pl = float(sys.argv[7]) if len(sys.argv) > 7 else 0.047
 aggregate_size = float(sys.argv[8]) if len(sys.argv) > 8 else 0.01
+# The paper's model (AGGREGATE_SIZE 0) keeps its l_cr = h / 2 with every crossing a crack;
+# the model of the impact scenes has the member's crack spacing (fib MC 2010 7.6.4, as
+# benchmarks/saatci_impact/make_scene.py) and pulls out in bond zones.
+crack_spacing = 0.18 if aggregate_size > 0 else None
 if aggregate_size > 0:
     interlock = f"""
   # not in the paper: shear across broken joints (MCFT crack-shear limit); largest
@@ -127,4 +131,5 @@ end
 
 {steel_sections(stirrup_c_pl)}
 {bar_sections(-overhang + 0.03, half_span, half_span - 0.5 * h, stirrup_spacing / 2,
-              int(round((half_span - stirrup_spacing / 2) / stirrup_spacing)), stirrup_spacing)}""")
+              int(round((half_span - stirrup_spacing / 2) / stirrup_spacing)), stirrup_spacing,
+              crack_spacing=crack_spacing)}""")

@@ -55,6 +55,7 @@ namespace rc_fdem::app
 
     auto &E = pass->elements;
     auto &J = pass->bar_joints;
+    unsigned int physical_bar = 0; // each copy of each line: the crossings that may pull out together
     for (unsigned int line = 0; line < input.bars.size(); ++line)
       {
         const auto &bar     = input.bars[line];
@@ -214,6 +215,9 @@ namespace rc_fdem::app
                 J.steel_law.push_back(bar.steel);
                 J.bond_law.push_back(bond_law(material));
                 J.bar.push_back(line);
+                J.position.push_back(c.t * embedded.length);
+                J.zone_reach.push_back(bar.pull_out_in_zones ? 0.25 * crack_spacing : 0.0);
+                J.bar_copy.push_back(physical_bar);
                 if (bar.probe)
                   {
                     const double d = std::hypot(c.point.x - bar.probe_x, c.point.y - bar.probe_y);
@@ -222,6 +226,7 @@ namespace rc_fdem::app
                   }
                 ++J.n;
               }
+            ++physical_bar;
           }
         if (bar.probe)
           {

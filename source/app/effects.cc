@@ -287,11 +287,13 @@ namespace rc_fdem::app
         return "";
       std::string out = format("    bars: %zu line(s) of", scene.reinforcement.bars.size());
       for (const auto &b : scene.reinforcement.bars)
-        out += format(" %s (%u x %g mm, %s%s, crack spacing %s)%s", b.name.c_str(), b.count,
+        out += format(" %s (%u x %g mm, %s%s, crack spacing %s, %s)%s", b.name.c_str(), b.count,
                       b.diameter * 1e3, scene.reinforcement.steels[b.steel].name.c_str(),
                       b.copies > 1 ? format(", %u copies", b.copies).c_str() : "",
                       b.crack_spacing > 0.0 ? format("%g m", b.crack_spacing).c_str() :
                                               "h / 2 per joint, the paper's: mesh-dependent",
+                      b.pull_out_in_zones ? "open crossings within l_cr / 2 pull out as one crack" :
+                                            "every open crossing pulls out as a crack",
                       &b == &scene.reinforcement.bars.back() ? "" : ",");
       out += "; steels";
       for (const auto &s : scene.reinforcement.steels)

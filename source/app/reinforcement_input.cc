@@ -83,6 +83,15 @@ namespace rc_fdem::app
                     "paper; that ties the bar's response at a crack to the mesh "
                     "(doc/mesh_convergence.md).",
                     Patterns::Double(0.0));
+      add_parameter(prm, "Pull-out zone", b.pull_out_text,
+                    "What pulls out of the concrete as one crack (doc/theory/reinforcement.md "
+                    "5.9). 'crossing': every crossing of the bar with an open joint is a crack "
+                    "of its own, as in the paper; the openings of neighbouring crossings then "
+                    "add up along the bar while its strain at each stays that of a single "
+                    "narrow crack. 'crack spacing': the open crossings within about l_cr / 2 "
+                    "of each other ('Crack spacing') pull out as one crack of their summed "
+                    "opening.",
+                    Patterns::Selection("crossing|crack spacing"));
       add_parameter(prm, "Curvature yield weight", b.curvature_yield_weight,
                     "Weight of the yield reduction by the dowel's bending [-]; 0: none.",
                     Patterns::Double(0.0, 1.0));
@@ -202,6 +211,12 @@ namespace rc_fdem::app
         if (b.curvature_length == 0.0 && b.foundation_coefficient <= 0.0)
           throw InputError(file, section + "/Foundation coefficient",
                            "must be positive when 'Curvature length' is 0");
+        b.pull_out_in_zones = b.pull_out_text == "crack spacing";
+        if (b.pull_out_in_zones && b.crack_spacing <= 0.0)
+          throw InputError(file, section + "/Pull-out zone",
+                           "'crack spacing' needs a positive 'Crack spacing' (with 0, l_cr is "
+                           "half the element size at each crossing and the zone would be a "
+                           "property of the mesh)");
         if (!b.probe_text.empty())
           {
             const auto parts = split_list(b.probe_text);

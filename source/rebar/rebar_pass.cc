@@ -38,6 +38,48 @@ namespace rc_fdem::rebar
     for (auto *v : {&J.gap_x, &J.gap_y, &J.resist_x, &J.resist_y, &J.work, &J.work_at_opening,
                     &J.slip, &J.dowel_force})
       v->assign(J.n, 0.0);
+    for (auto *v : {&gap_x_now, &gap_y_now, &opening_now, &window_share, &force_x_now, &force_y_now,
+                    &energy_now})
+      v->assign(J.n, 0.0);
+    pulls_out.assign(J.n, 0);
+    build_windows();
+  }
+
+  void
+  RebarPass::build_windows()
+  {
+    auto &J = bar_joints;
+    J.window_begin.assign(1, 0);
+    J.window_member.clear();
+    const bool zoned = J.position.size() == J.n && J.zone_reach.size() == J.n && J.bar_copy.size() == J.n;
+    const double largest_reach =
+      zoned && J.n > 0 ? *std::max_element(J.zone_reach.begin(), J.zone_reach.end()) : 0.0;
+    const auto together = [&](const unsigned int j, const unsigned int k) {
+      return J.bar_copy[k] == J.bar_copy[j] && J.zone_reach[j] > 0.0 && J.zone_reach[k] > 0.0 &&
+             std::abs(J.position[k] - J.position[j]) <= J.zone_reach[j] + J.zone_reach[k];
+    };
+    // within a bar the crossings are in order of position: scan outwards from j as far as
+    // its own reach plus the largest, members in index order (the order of the sums)
+    for (unsigned int j = 0; j < J.n; ++j)
+      {
+        if (zoned)
+          {
+            unsigned int first = j;
+            while (first > 0 && J.bar_copy[first - 1] == J.bar_copy[j] &&
+                   J.position[j] - J.position[first - 1] <= J.zone_reach[j] + largest_reach)
+              --first;
+            unsigned int last = j + 1;
+            while (last < J.n && J.bar_copy[last] == J.bar_copy[j] &&
+                   J.position[last] - J.position[j] <= J.zone_reach[j] + largest_reach)
+              ++last;
+            for (unsigned int k = first; k < last; ++k)
+              if (k == j || together(j, k))
+                J.window_member.push_back(k);
+          }
+        else
+          J.window_member.push_back(j);
+        J.window_begin.push_back(J.window_member.size());
+      }
   }
 
   void
@@ -90,10 +132,10 @@ namespace rc_fdem::rebar
           }
       }
 
-    // Bar joints: force R on side A, -R on side B, R from the gap g = x_B - x_A.
+    // Bar joints: force R on side A, -R on side B, R from the gap g = x_B - x_A. Three
+    // sweeps: the gaps and which cracks are open; the slip law of each open crossing at
+    // its bond window's summed opening; the forces, in joint order.
     auto &J = bar_joints;
-    double joint_stored = 0.0, joint_work = 0.0, largest_strain = 0.0;
-    unsigned int open = 0, broken = 0, joints_yielded = 0;
     for (unsigned int j = 0; j < J.n; ++j)
       {
         if (const unsigned int k = j + prefetch_distance; k < J.n)
@@ -106,13 +148,13 @@ namespace rc_fdem::rebar
             bx += J.weight_b[k][j] * x[J.node_b[k][j]], by += J.weight_b[k][j] * y[J.node_b[k][j]];
           }
         const double gx = bx - ax, gy = by - ay;
+        gap_x_now[j] = gx, gap_y_now[j] = gy;
         double rx = 0.0, ry = 0.0, energy = 0.0;
+        pulls_out[j] = 0;
         if (J.status[j] != BarJointStatus::broken)
           {
             const auto [ux, uy] = crossing_direction(j);
-            const double vx = -uy, vy = ux;
             const double w = gx * ux + gy * uy; // opening along the bar
-            const double t = gx * vx + gy * vy; // transverse displacement
             if (J.status[j] == BarJointStatus::bonded)
               {
                 // The concrete joint there has reached its strength once its normal
@@ -129,37 +171,70 @@ namespace rc_fdem::rebar
                 if (opening > J.opening_limit[j])
                   J.status[j] = BarJointStatus::open, J.work_at_opening[j] = J.work[j];
               }
-            double N = 0.0, V = 0.0;
             if (J.status[j] == BarJointStatus::bonded)
               {
-                N = J.axial_penalty[j] * w, V = J.transverse_penalty[j] * t;
+                const double vx = -uy, vy = ux;
+                const double t  = gx * vx + gy * vy; // transverse displacement
+                const double N = J.axial_penalty[j] * w, V = J.transverse_penalty[j] * t;
                 energy = 0.5 * (N * w + V * t);
+                rx = N * ux + V * vx, ry = N * uy + V * vy;
               }
             else
-              {
-                const BondSlipLaw &bond = bond_laws[J.bond_law[j]];
-                const SteelLaw    &steel = steel_laws[J.steel_law[j]];
-                // pull-out from each face: half the opening along the bar; slip of an
-                // isolated crack: the measured one over alpha (eq. 12)
-                const double pullout = 0.5 * w;
-                const double slip    = bond.normalized_slip(pullout) / J.adjacent_factor[j];
-                const double strain  = bond.strain_at_crack(J.bond[j], slip);
-                const double cap     = bond.dowel_plastic_shear();
-                const double dowel   = std::clamp(bond.dowel_shear_force(t), -cap, cap);
-                const double factor  = axial_yield_factor_from_moment_ratio(
-                  std::abs(dowel) / cap, J.yield_weight[j]);
-                const double sigma = steel.update(J.steel[j], strain, factor);
-                J.slip[j]          = pullout;
-                if (J.steel[j].ruptured)
-                  J.status[j] = BarJointStatus::broken, J.dowel_force[j] = 0.0;
-                else
-                  {
-                    N = J.area[j] * sigma, V = J.count[j] * dowel;
-                    J.dowel_force[j] = V;
-                  }
-              }
-            rx = N * ux + V * vx, ry = N * uy + V * vy;
+              opening_now[j] = w, pulls_out[j] = 1;
           }
+        force_x_now[j] = rx, force_y_now[j] = ry, energy_now[j] = energy;
+      }
+
+    // The open crossings of a bond window pull out as one crack of their summed opening
+    // W_j: the slip law of crossing j (its own steel and bond state) gives the force
+    // F_j(W_j), and each of the window's m_j crossings carries the share F_j / m_j of it.
+    // The forces are then the gradient of Psi = sum_j psi_j(W_j) / m_j, psi_j' = F_j
+    // (doc/theory/reinforcement.md 5.9): symmetric, so no cycle of openings gains energy.
+    for (unsigned int j = 0; j < J.n; ++j)
+      {
+        if (!pulls_out[j])
+          continue;
+        double       W = 0.0;
+        unsigned int m = 0;
+        for (unsigned int i = J.window_begin[j]; i < J.window_begin[j + 1]; ++i)
+          if (const unsigned int k = J.window_member[i]; pulls_out[k])
+            W += opening_now[k], ++m;
+        const auto [ux, uy] = crossing_direction(j);
+        const double t = gap_y_now[j] * ux - gap_x_now[j] * uy; // transverse displacement
+        const BondSlipLaw &bond  = bond_laws[J.bond_law[j]];
+        const SteelLaw    &steel = steel_laws[J.steel_law[j]];
+        // pull-out from each face: half the opening along the bar; slip of an isolated
+        // crack: the measured one over alpha (eq. 12)
+        const double pullout = 0.5 * W;
+        const double slip    = bond.normalized_slip(pullout) / J.adjacent_factor[j];
+        const double strain  = bond.strain_at_crack(J.bond[j], slip);
+        const double cap     = bond.dowel_plastic_shear();
+        const double dowel   = std::clamp(bond.dowel_shear_force(t), -cap, cap);
+        const double factor  = axial_yield_factor_from_moment_ratio(std::abs(dowel) / cap, J.yield_weight[j]);
+        const double sigma   = steel.update(J.steel[j], strain, factor);
+        J.slip[j]            = pullout;
+        if (J.steel[j].ruptured)
+          J.status[j] = BarJointStatus::broken, J.dowel_force[j] = 0.0, window_share[j] = 0.0;
+        else
+          window_share[j] = J.area[j] * sigma / m, J.dowel_force[j] = J.count[j] * dowel;
+      }
+
+    double joint_stored = 0.0, joint_work = 0.0, largest_strain = 0.0;
+    unsigned int open = 0, broken = 0, joints_yielded = 0;
+    for (unsigned int j = 0; j < J.n; ++j)
+      {
+        double rx = force_x_now[j], ry = force_y_now[j];
+        if (pulls_out[j] && J.status[j] != BarJointStatus::broken)
+          {
+            double N = 0.0; // the sum of the shares of the windows that hold j
+            for (unsigned int i = J.window_begin[j]; i < J.window_begin[j + 1]; ++i)
+              if (const unsigned int k = J.window_member[i]; pulls_out[k])
+                N += window_share[k];
+            const double V      = J.dowel_force[j];
+            const auto [ux, uy] = crossing_direction(j);
+            rx = N * ux - V * uy, ry = N * uy + V * ux;
+          }
+        const double gx = gap_x_now[j], gy = gap_y_now[j];
         // work done on the joint in this step, trapezoidal like the integrator's
         J.work[j] += 0.5 * ((J.resist_x[j] + rx) * (gx - J.gap_x[j]) + (J.resist_y[j] + ry) * (gy - J.gap_y[j]));
         J.gap_x[j] = gx, J.gap_y[j] = gy, J.resist_x[j] = rx, J.resist_y[j] = ry;
@@ -172,6 +247,7 @@ namespace rc_fdem::rebar
           {
             // Recoverable: the penalty energy while bonded; after opening the work done
             // on the pre-yield (reversible) slip law; everything else is dissipated.
+            double energy = energy_now[j];
             if (J.status[j] == BarJointStatus::open)
               {
                 ++open;
@@ -279,9 +355,11 @@ namespace rc_fdem::rebar
       {
         const BondSlipLaw &bond = bond_laws[J.bond_law[j]];
         const double E_s = steel_laws[J.steel_law[j]].elastic_modulus();
-        // d N / d w of the open joint at zero slip: A E_s (1/2) K_fc / (2 D alpha)
-        const double slip_tangent =
-          J.area[j] * E_s * bond.strength_factor_kfc() / (4.0 * bond.bar_diameter() * J.adjacent_factor[j]);
+        // d N / d w of the open joint at zero slip: A E_s (1/2) K_fc / (2 D alpha); in a
+        // bond window of m crossings the coupled stiffness is at most m times that on
+        // each crossing's own opening (Cauchy-Schwarz on the summed opening)
+        const double slip_tangent = window_size(j) * J.area[j] * E_s * bond.strength_factor_kfc() /
+                                    (4.0 * bond.bar_diameter() * J.adjacent_factor[j]);
         // along the bar: the bonded penalty or the open joint's slip tangent; across it: the
         // bonded penalty or the dowels
         // (the reference directions: the bound is taken on the undeformed bars)

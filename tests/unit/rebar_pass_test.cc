@@ -279,3 +279,161 @@ TEST(RebarPass, OpenJointFollowsTheSlipLawAndTheDowel)
   // the alpha of l_cr = h / 2 with h = (A_a + A_b) / L = 0.02 m
   EXPECT_NEAR(J.adjacent_factor[j], rebar::adjacent_crack_factor(0.01, 0.016), 1e-12);
 }
+
+namespace
+{
+  // The bar along y = 0.05 of the 0.4 x 0.1 block crosses an edge every 0.01 m (the
+  // vertical edges and the cells' diagonals). `Crack spacing = 0.09`: a crossing pulls
+  // out with those within 0.045 m of it when the scene asks for bond zones.
+  rebar::RebarPass
+  zoned_bar(const std::string &zone, app::Model &m)
+  {
+    const std::string sections =
+      bar_section("b", " set Start point = 0, 0.05\n set End point = 0.4, 0.05\n set Crack spacing = 0.09\n"
+                       " set Pull-out zone = " + zone + "\n");
+    m = test_support::model_from_text(block_scene("b", sections, true), "zones");
+    return *m.rebar;
+  }
+
+  // The crossing of the bar with the vertical edge x = X.
+  unsigned int
+  crossing_at(const rebar::RebarPass &p, const app::Model &m, const double X)
+  {
+    const auto &J = p.bar_joints;
+    for (unsigned int k = 0; k < J.n; ++k)
+      if (J.edge_node0[k] != J.edge_node1[k] && std::abs(m.mesh.reference_x[J.edge_node0[k]] - X) < 1e-12 &&
+          std::abs(m.mesh.reference_x[J.edge_node1[k]] - X) < 1e-12)
+        return k;
+    ADD_FAILURE() << "no crossing at x = " << X;
+    return 0;
+  }
+
+  // The block cut at the vertical lines `cuts` (ascending), each part moved rigidly
+  // along x so that the cut at cuts[i] opens by openings[i].
+  NodalState
+  opened_at(const app::Model &m, const std::vector<double> &cuts, const std::vector<double> &openings)
+  {
+    NodalState s = m.state;
+    for (unsigned int e = 0; e < m.mesh.n_triangles; ++e)
+      {
+        double cx = 0.0;
+        for (unsigned int a = 0; a < 3; ++a)
+          cx += m.mesh.reference_x[m.mesh.node(e, a)] / 3.0;
+        double shift = 0.0;
+        for (unsigned int i = 0; i < cuts.size(); ++i)
+          shift += cx > cuts[i] ? openings[i] : 0.0;
+        for (unsigned int a = 0; a < 3; ++a)
+          s.x[m.mesh.node(e, a)] = m.mesh.reference_x[m.mesh.node(e, a)] + shift;
+      }
+    return s;
+  }
+
+  // N = A sigma(eps(s)) of a fresh crossing for the pull-out S from each face.
+  double
+  slip_law_force(const rebar::RebarPass &p, const unsigned int j, const double pullout)
+  {
+    const auto &J = p.bar_joints;
+    rebar::BondSlipState fresh_bond;
+    rebar::SteelState    fresh_steel;
+    const auto &bond = p.bond_laws[J.bond_law[j]];
+    const double strain = bond.strain_at_crack(fresh_bond, bond.normalized_slip(pullout) / J.adjacent_factor[j]);
+    return J.area[j] * p.steel_laws[J.steel_law[j]].update(fresh_steel, strain, 1.0);
+  }
+} // namespace
+
+TEST(RebarPass, TheOpenCrossingsOfABondZonePullOutAsOneCrack)
+{
+  app::Model m;
+  rebar::RebarPass zoned = zoned_bar("crack spacing", m);
+  const unsigned int a = crossing_at(zoned, m, 0.2), b = crossing_at(zoned, m, 0.24),
+                     c = crossing_at(zoned, m, 0.32);
+  // the window: the crossings within 0.045 m, 0.16 to 0.24; the paper's: the crossing alone
+  EXPECT_EQ(zoned.window_size(a), 9u);
+  EXPECT_EQ(zoned.window_size(c), 9u);
+  app::Model m_paper;
+  const rebar::RebarPass paper = zoned_bar("crossing", m_paper);
+  EXPECT_EQ(paper.window_size(a), 1u);
+
+  // a and b, 0.04 m apart, open by w each; c, 0.08 m from b, by w alone
+  const double w = 2e-5;
+  const NodalState s = opened_at(m, {0.2, 0.24, 0.32}, {w, w, w});
+  NodalLoads loads;
+  loads.resize(m.mesh.n_nodes());
+  zoned.add_forces(s, loads, 0.0, 0.0, true);
+  const auto &J = zoned.bar_joints;
+  for (const unsigned int j : {a, b, c})
+    ASSERT_EQ(J.status[j], rebar::BarJointStatus::open) << j;
+  // a and b are one crack of opening 2 w: each carries the law's force at the pull-out w
+  const double together = slip_law_force(zoned, a, w), alone = slip_law_force(zoned, c, 0.5 * w);
+  EXPECT_GT(together, 1.5 * alone); // the law is stiffer than linear in the slip here
+  EXPECT_NEAR(zoned.joint_axial_force(a), together, 1e-9 * together);
+  EXPECT_NEAR(zoned.joint_axial_force(b), together, 1e-9 * together);
+  EXPECT_NEAR(J.slip[a], w, 1e-15);
+  EXPECT_NEAR(zoned.joint_axial_force(c), alone, 1e-9 * alone);
+  // the bar's strain at the crack is that of the summed opening
+  EXPECT_NEAR(zoned.joint_strain(a), zoned.joint_strain(b), 1e-15);
+  EXPECT_GT(zoned.joint_strain(a), 1.5 * zoned.joint_strain(c));
+  // momentum: the bar joints' forces sum to zero
+  double sum = 0.0, largest = 0.0;
+  for (const double f : loads.fx)
+    sum += f, largest = std::max(largest, std::abs(f));
+  EXPECT_LT(std::abs(sum), 1e-9 * largest);
+
+  // The paper's model: each crossing is its own crack, a carries the law at w / 2.
+  rebar::RebarPass per_crossing = paper;
+  loads.resize(m.mesh.n_nodes());
+  per_crossing.add_forces(s, loads, 0.0, 0.0, true);
+  EXPECT_NEAR(per_crossing.joint_axial_force(a), slip_law_force(per_crossing, a, 0.5 * w), 1e-9 * alone);
+}
+
+TEST(RebarPass, ACycleOfOpeningsInOverlappingBondZonesDoesNoWork)
+{
+  // Three crossings 0.04 m apart: a with b, b with a and c, c with b (a and c are 0.08 m
+  // apart): the windows overlap and differ. Their openings go round a closed cycle in
+  // the pre-yield range, where the slip law is reversible but far from linear. A
+  // coupling that is the gradient of a potential returns all the work it took; one that
+  // is not (each crossing the law at its own window's opening) gains or loses energy
+  // in every cycle.
+  app::Model m;
+  rebar::RebarPass p = zoned_bar("crack spacing", m);
+  const std::vector<double> cuts = {0.2, 0.24, 0.28};
+  const double mean = 6e-5, amplitude = 5e-5; // pull-out up to 1.7e-4 m in a's window
+  const auto openings = [&](const double angle) {
+    // a and b go round a circle, c stays open at the mean: (the loop a non-symmetric
+    // coupling gains 6 % of its largest work on, per cycle)
+    return std::vector<double>{mean + amplitude * std::cos(angle), mean + amplitude * std::sin(angle), mean};
+  };
+  NodalLoads loads;
+  loads.resize(m.mesh.n_nodes());
+  const auto total_work = [&]() {
+    double sum = 0.0;
+    for (unsigned int j = 0; j < p.bar_joints.n; ++j)
+      sum += p.bar_joints.work[j];
+    return sum;
+  };
+  // open the three cracks along a straight path to the cycle's start
+  const unsigned int n_steps = 4000;
+  for (unsigned int i = 1; i <= 100; ++i)
+    {
+      std::vector<double> w = openings(0.0);
+      for (double &v : w)
+        v *= i / 100.0;
+      std::fill(loads.fx.begin(), loads.fx.end(), 0.0);
+      p.add_forces(opened_at(m, cuts, w), loads, 0.0, 0.0, true);
+    }
+  for (const double X : cuts)
+    ASSERT_EQ(p.bar_joints.status[crossing_at(p, m, X)], rebar::BarJointStatus::open);
+  const double at_start = total_work();
+  double largest = 0.0, largest_strain = 0.0;
+  for (unsigned int i = 1; i <= n_steps; ++i)
+    {
+      p.add_forces(opened_at(m, cuts, openings(2.0 * M_PI * i / n_steps)), loads, 0.0, 0.0, true);
+      largest = std::max(largest, std::abs(total_work() - at_start));
+      for (const double X : cuts)
+        largest_strain = std::max(largest_strain, p.joint_strain(crossing_at(p, m, X)));
+    }
+  ASSERT_GT(largest_strain, 5e-4); // 3500 eps against 2 in the law: far from linear
+  ASSERT_LT(largest_strain, p.steel_laws[0].yield_strain());
+  ASSERT_GT(largest, 1e-3); // J
+  EXPECT_LT(std::abs(total_work() - at_start), 1e-5 * largest);
+}

@@ -51,6 +51,8 @@ namespace rc_fdem::app
     double       foundation_coefficient = 0.8;    // c1 of the foundation modulus
     double       curvature_yield_weight = 1.0;    // weight of the yield reduction by curvature
     double       crack_spacing          = 0.0;    // l_cr of eqs. 12-13, m; 0: h / 2 per joint (paper)
+    std::string  pull_out_text = "crossing";       // the 'Pull-out zone' entry
+    bool         pull_out_in_zones = false;        // crossings within l_cr / 2 pull out as one crack
     std::string  probe_text;                      // the 'Strain probe' entry: empty, or 'x, y'
     bool         probe = false;                   // strain probe near (probe_x, probe_y)
     double       probe_x = 0.0, probe_y = 0.0;

@@ -65,6 +65,14 @@ namespace rc_fdem::rebar
     std::vector<double> count;           // bars in the line (dowel shear is per bar)
     std::vector<double> yield_weight;    // weight of the curvature yield reduction
     std::vector<unsigned int> steel_law, bond_law, bar;
+    // Bond zones (doc/theory/reinforcement.md 5.9). Crossings of one physical bar (a copy
+    // of a line) are consecutive and in order along it. Two open crossings j, k of the
+    // same bar pull out together when |position_j - position_k| <= zone_reach_j +
+    // zone_reach_k (l_cr / 4 each; 0: the crossing is a crack of its own, the paper's
+    // model). Left empty, every crossing is its own zone.
+    std::vector<double>       position;   // distance along its bar from the bar's start, m
+    std::vector<double>       zone_reach; // l_cr / 4, or 0, m
+    std::vector<unsigned int> bar_copy;   // running index of the physical bar
 
     std::vector<BarJointStatus> status;
     std::vector<SteelState>     steel;
@@ -74,6 +82,10 @@ namespace rc_fdem::rebar
     std::vector<double> work;               // trapezoidal work done on the joint, J
     std::vector<double> work_at_opening;    // work when the crack opened, J
     std::vector<double> slip, dowel_force;  // last pass: pull-out S (m), dowel shear (N)
+
+    // Fixed, from the bond-zone data: the crossings each crossing may pull out with
+    // (itself included), as lists window_member[window_begin[j] .. window_begin[j + 1]).
+    std::vector<unsigned int> window_begin, window_member;
   };
 
   /** A history column: bar strain of one element and of one bar joint near a point. */
@@ -161,7 +173,25 @@ namespace rc_fdem::rebar
     // current unit direction of every element (scratch of the last pass)
     std::vector<double> direction_x, direction_y;
 
+    /** Crossings that may pull out together with bar joint j, itself included. */
+    unsigned int
+    window_size(const unsigned int j) const
+    {
+      return bar_joints.window_begin[j + 1] - bar_joints.window_begin[j];
+    }
+
   private:
+    // Scratch of a pass, per bar joint: gap, opening along the bar, whether it pulls out
+    // (open, in this pass's zones), its share F_j(W_j) / m_j of its window's force, the
+    // force R it exerts on side A while bonded and its penalty energy.
+    std::vector<double>        gap_x_now, gap_y_now, opening_now, window_share, force_x_now, force_y_now,
+                               energy_now;
+    std::vector<unsigned char> pulls_out;
+
+    /** The windows from position, zone_reach and bar_copy (or singletons without them). */
+    void
+    build_windows();
+
     double stored = 0.0, dissipated = 0.0, plastic_work = 0.0, joint_dissipated = 0.0;
     unsigned int n_yielded = 0, n_ruptured = 0, n_open = 0, n_broken = 0, n_joints_yielded = 0;
     double       largest_crack_strain = 0.0; // largest strain of an open bar joint
