@@ -69,6 +69,10 @@ arguments.add_argument("--supports", choices=("fixed", "as-built"), default="fix
                        "blocks on the bearings of the test rig, a pin under the left support and "
                        "a roller under the right one, the hold-downs on rollers at their tops, so "
                        "that the beam can turn on them and slide but not lift")
+arguments.add_argument("--bond-zones", action="store_true",
+                       help="the open crossings of a bar within l_cr / 2 of each other pull out as one "
+                            "crack ('Pull-out zone = crack spacing', doc/theory/reinforcement.md 5.9; "
+                            "not mesh-converged yet: doc/validation_impact.md)")
 arguments.add_argument("--no-stirrups", action="store_true",
                        help="the beam without its stirrups: no 'Bar stirrups' line, Bars = bottom, top")
 arguments.add_argument("--shipped", action="store_true",
@@ -271,7 +275,8 @@ c_MPa = 2 * f_t_MPa
 G_f = concrete["G_f"]
 G_II = 10 * G_f
 n_stirrups = 2 * per_side
-bars = bar_sections(-2.41, 2.41, 0.0125, first_stirrup, n_stirrups, spacing, crack_spacing=CRACK_SPACING)
+bars = bar_sections(-2.41, 2.41, 0.0125, first_stirrup, n_stirrups, spacing, crack_spacing=CRACK_SPACING,
+                    bond_zones=args.bond_zones)
 bar_names = "bottom, top, stirrups"
 stirrups_comment = ""
 if args.no_stirrups:  # the stirrups' bar line (with its comment) left out

@@ -6,10 +6,12 @@ reinforcement and materials from ../../../shared/data/saatci2009 (copied into
 specimens.py; see doc/verification_rebar.md for what is assumed).
 
 usage: make_scene.py SPECIMEN ELEMENT_SIZE END_TIME VELOCITY OUTPUT_DIR NAME [STIRRUP_C_PL]
-                     [AGGREGATE_SIZE] > scene.prm
+                     [AGGREGATE_SIZE] [CRACK_SPACING] > scene.prm
 (STIRRUP_C_PL: post-yield slip coefficient of the stirrup steel, 1/MPa, default 0.047 as
 for the bars; AGGREGATE_SIZE: largest aggregate in m for aggregate interlock across broken
-joints, default 0.01 (assumed, not reported), 0: none, the paper's model.
+joints, default 0.01 (assumed, not reported), 0: none, the paper's model; CRACK_SPACING: l_cr
+in m of every bar line, with its crossings pulling out in bond zones of l_cr / 2
+(doc/theory/reinforcement.md 5.9), default 0: the paper's h / 2, every crossing a crack.
 doc/verification_rebar.md shows how both move the beams between a shear and a flexural
 failure)
 """
@@ -28,10 +30,7 @@ plate_half = 0.15        # 300 mm plate, half of it in the half model
 stirrup_spacing = specimen["stirrup_spacing"]
 stirrup_c_pl = float(sys.argv[7]) if len(sys.argv) > 7 else 0.047
 aggregate_size = float(sys.argv[8]) if len(sys.argv) > 8 else 0.01
-# The paper's model (AGGREGATE_SIZE 0) keeps its l_cr = h / 2 with every crossing a crack;
-# the model of the impact scenes has the member's crack spacing (fib MC 2010 7.6.4, as
-# benchmarks/saatci_impact/make_scene.py) and pulls out in bond zones.
-crack_spacing = 0.18 if aggregate_size > 0 else None
+crack_spacing = float(sys.argv[9]) if len(sys.argv) > 9 else 0.0
 if aggregate_size > 0:
     interlock = f"""
   # not in the paper: shear across broken joints (MCFT crack-shear limit); largest
@@ -132,4 +131,4 @@ end
 {steel_sections(stirrup_c_pl)}
 {bar_sections(-overhang + 0.03, half_span, half_span - 0.5 * h, stirrup_spacing / 2,
               int(round((half_span - stirrup_spacing / 2) / stirrup_spacing)), stirrup_spacing,
-              crack_spacing=crack_spacing)}""")
+              crack_spacing=crack_spacing or None, bond_zones=crack_spacing > 0)}""")

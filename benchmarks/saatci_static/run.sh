@@ -24,6 +24,6 @@ python3 "$here/hand_analysis.py" "$specimen" > "$work/hand.txt"
 # The comparison is the beam tests' own measurement (tests/unit/rebar_beam.h): the largest
 # bending moment from statics as a midspan point load, 4 M_max / L, against the hand
 # section analysis of this specimen. It reruns the scene on one thread.
-hand="$(awk '$1 == "P_cr" {c = $2} $1 == "P_y" {y = $2} $1 == "P_n" {n = $2} END {print c, y, n}' "$work/hand.txt")"
+hand="$(awk '$1 == "P_cr" {c = $2} $1 == "P_y" {y = $2} $1 == "P_n" {n = $2} $1 == "deflection_at_yield_m" {d = $2} END {print c, y, n, d}' "$work/hand.txt")"
 (RC_FDEM_BEAM_SCENE="$work/scene.prm" RC_FDEM_BEAM_HAND="$hand" OMP_NUM_THREADS=1 \
   "$(dirname "$exe")/tests/rebar_beam_test" || true) | grep '^beam ' | sed "s/^beam ss2a.prm:/$specimen h $h:/" | tee "$work/comparison.txt"

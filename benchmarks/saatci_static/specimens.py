@@ -50,15 +50,16 @@ end
 
 
 def bar_sections(x_start, x_end, strain_probe_x, first_stirrup, n_stirrups, spacing, depth=0.41,
-                 cover_centroid=0.053, crack_spacing=None):
+                 cover_centroid=0.053, crack_spacing=None, bond_zones=False):
     """Bars bottom and top (2 No. 30 each) from x_start to x_end, a strain probe on the bottom
     line, and n_stirrups closed D6 stirrups from first_stirrup at the given spacing; with
-    crack_spacing [m], every bar line gets that 'Crack spacing' and its crossings within
-    l_cr / 2 of each other pull out as one crack ('Pull-out zone = crack spacing',
-    doc/theory/reinforcement.md 5.9); else the paper's model (h / 2, each crossing a crack)."""
+    crack_spacing [m], every bar line gets that 'Crack spacing' (else the paper's h / 2), and
+    with bond_zones its open crossings within l_cr / 2 of each other pull out as one crack
+    ('Pull-out zone = crack spacing', doc/theory/reinforcement.md 5.9)."""
     n = number
-    l_cr = (f"\n  set Crack spacing = {n(crack_spacing)}\n  set Pull-out zone = crack spacing"
-            if crack_spacing else "")
+    l_cr = f"\n  set Crack spacing = {n(crack_spacing)}" if crack_spacing else ""
+    if crack_spacing and bond_zones:
+        l_cr += "\n  set Pull-out zone = crack spacing"
     return f"""# 2 No. 30 (700 mm^2 each) at 53 mm from the bottom and from the top face
 subsection Bar bottom
   set Steel        = longitudinal

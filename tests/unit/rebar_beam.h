@@ -17,18 +17,20 @@
 namespace rc_fdem::test_support
 {
   /// benchmarks/saatci_static/hand_analysis.py SPECIMEN: loads P of the whole beam, midspan
-  /// point load [N]. The specimens differ only in their concrete here.
+  /// point load [N], and the midspan deflection of the fully cracked section at P_y,
+  /// P_y L^3 / (48 E_c I_cr) [m]. The specimens differ only in their concrete here.
   struct HandAnalysis
   {
-    double cracking, yield, capacity;
+    double cracking, yield, capacity, yield_deflection;
   };
-  constexpr HandAnalysis hand_ss2a{6.840309e+04, 2.755430e+05, 2.819602e+05};
-  constexpr HandAnalysis hand_ss3a{6.451750e+04, 2.750856e+05, 2.818483e+05};
+  constexpr HandAnalysis hand_ss2a{6.840309e+04, 2.755430e+05, 2.819602e+05, 7.155525e-03};
+  constexpr HandAnalysis hand_ss3a{6.451750e+04, 2.750856e+05, 2.818483e+05, 7.197682e-03};
   constexpr double yield_strain = 464e6 / 195e9, hardening_onset = 0.01;
 
   struct BeamResult
   {
     double cracking = -1.0, crack_x = 0.0, crack_y = 0.0, yield = -1.0, capacity = 0.0;
+    double yield_deflection = 0.0; // midspan deflection at the first yield of the bottom bars
     double capacity_deflection = 0.0, strain_at_capacity = 0.0, worst_residual = 0.0;
     double final_load = 0.0, final_deflection = 0.0, final_strain = 0.0; // over the last 5 ms
     double plate_load_at_capacity = 0.0; // the load itself (2 x the plate reaction) there
@@ -59,14 +61,25 @@ namespace rc_fdem::test_support
     return 4.0 * largest / 3.0; // L = 3 m
   }
 
+  /// The deflection at first yield over the fully cracked section's at the same load,
+  /// P L^3 / (48 E_c I_cr): below 1 by the concrete between the cracks (tension
+  /// stiffening), above by the slip at the cracks; far above when the cracks pull out too much.
+  inline double
+  cracked_section_ratio(const BeamResult &r, const HandAnalysis &hand)
+  {
+    return r.yield_deflection / (hand.yield_deflection * r.yield / hand.yield);
+  }
+
   /// Runs the scene with every pass the application would build (bars, contact).
   inline BeamResult
   load_beam(const std::string &scene_name, HandAnalysis hand)
   {
-    // RC_FDEM_BEAM_HAND="P_cr P_y P_n" [N]: another specimen's hand analysis (benchmarks)
+    // RC_FDEM_BEAM_HAND="P_cr P_y P_n delta_y" [N, m]: another specimen's hand analysis (benchmarks)
     if (const char *other_hand = std::getenv("RC_FDEM_BEAM_HAND"))
       {
-        EXPECT_EQ(std::sscanf(other_hand, "%lf %lf %lf", &hand.cracking, &hand.yield, &hand.capacity), 3);
+        EXPECT_EQ(std::sscanf(other_hand, "%lf %lf %lf %lf", &hand.cracking, &hand.yield, &hand.capacity,
+                            &hand.yield_deflection),
+                4);
       }
     const auto scene_file = std::filesystem::path(__FILE__).parent_path().parent_path() / "scenes" /
                             "saatci_static" / scene_name;
@@ -115,7 +128,7 @@ namespace rc_fdem::test_support
             largest_bottom = std::max(largest_bottom, B.steel[j].strain);
         bottom_strain.push_back(largest_bottom);
         if (r.yield < 0.0 && largest_bottom >= yield_strain)
-          r.yield = moment_load.back();
+          r.yield = moment_load.back(), r.yield_deflection = deflection.back();
         for (int k = 0; k < 19; ++k)
           solver.step();
       }
@@ -146,8 +159,10 @@ namespace rc_fdem::test_support
     std::printf("beam %s: cracking %.4e N at (%.3f, %.3f), hand %.4e N (%+.2f %%)\n", scene_name.c_str(),
                 r.cracking, r.crack_x, r.crack_y, hand.cracking, 100.0 * (r.cracking / hand.cracking - 1.0));
     if (r.yield > 0.0)
-      std::printf("beam %s: first yield of the bottom bars %.4e N, hand %.4e N (%+.2f %%)\n",
-                  scene_name.c_str(), r.yield, hand.yield, 100.0 * (r.yield / hand.yield - 1.0));
+      std::printf("beam %s: first yield of the bottom bars %.4e N, hand %.4e N (%+.2f %%), at %.2f mm "
+                  "= %.3f times the fully cracked section's deflection at that load\n",
+                  scene_name.c_str(), r.yield, hand.yield, 100.0 * (r.yield / hand.yield - 1.0),
+                  1e3 * r.yield_deflection, cracked_section_ratio(r, hand));
     else
       std::printf("beam %s: the bottom bars do not yield; their largest crack strain up to the "
                   "capacity is %.4e = %.3f eps_y\n",
