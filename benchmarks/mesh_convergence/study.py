@@ -56,6 +56,9 @@ VARIANTS = {
     "spacing_no_dowel": {**{f"Bar {b}": {"Crack spacing": "0.18", "Curvature length": "1"}
                             for b in ("bottom", "top")},
                          "Bar stirrups": {"Crack spacing": "0.18"}},
+    # the open crossings of a bar within l_cr / 2 of each other pull out as one crack
+    # (doc/theory/reinforcement.md 5.9; session 20: 11.7 mm +-14 % over 35-17.5 mm)
+    "bond_zones": {f"Bar {b}": {"Pull-out zone": "crack spacing"} for b in BARS},
     "elastic_steel": {"Steel longitudinal": {"Yield stress": "4640e6", "Ultimate stress": "6300e6"},
                       "Steel stirrup": {"Yield stress": "6050e6", "Ultimate stress": "6520e6"}},
 }
