@@ -131,6 +131,14 @@ TEST(RebarInput, ErrorsNameFileEntryAndProblem)
   std::string bad_steel = block_scene("b", bar_section("b", " set End point = 0.1, 0.05\n"));
   bad_steel.replace(bad_steel.find("set Ultimate strain = 0.1"), 25, "set Ultimate strain = 0.005");
   EXPECT_NE(error_of(bad_steel).find("entry 'Steel s/Ultimate strain'"), std::string::npos) << error_of(bad_steel);
+  // bond zones need the member's crack spacing, not the mesh's h / 2
+  EXPECT_NE(error_of(block_scene("b", bar_section("b", " set End point = 0.1, 0.05\n"
+                                                       " set Pull-out zone = crack spacing\n")))
+              .find("entry 'Bar b/Pull-out zone': 'crack spacing' needs a positive 'Crack spacing'"),
+            std::string::npos);
+  EXPECT_NE(error_of(block_scene("b", bar_section("b", " set End point = 0.1, 0.05\n set Pull-out zone = zones\n")))
+              .find("Pull-out zone"),
+            std::string::npos);
   std::string no_steels = block_scene("b", bar_section("b", " set End point = 0.1, 0.05\n"));
   no_steels.replace(no_steels.find("set Steels = s"), 14, "set Steels =");
   EXPECT_NE(error_of(no_steels).find("entry 'Steels': lists no steel"), std::string::npos);
