@@ -218,6 +218,7 @@ namespace rc_fdem::app
                 J.position.push_back(c.t * embedded.length);
                 J.zone_reach.push_back(bar.pull_out_in_zones ? 0.25 * crack_spacing : 0.0);
                 J.bar_copy.push_back(physical_bar);
+                J.zone_tapered.push_back(bar.pull_out_tapered);
                 if (bar.probe)
                   {
                     const double d = std::hypot(c.point.x - bar.probe_x, c.point.y - bar.probe_y);

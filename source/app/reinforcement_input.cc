@@ -90,8 +90,10 @@ namespace rc_fdem::app
                     "add up along the bar while its strain at each stays that of a single "
                     "narrow crack. 'crack spacing': the open crossings within about l_cr / 2 "
                     "of each other ('Crack spacing') pull out as one crack of their summed "
-                    "opening.",
-                    Patterns::Selection("crossing|crack spacing"));
+                    "opening. 'tapered crack spacing': the same zone, with each neighbour's "
+                    "weight falling linearly with its distance, to zero at l_cr, so that "
+                    "a crossing near the zone's edge enters it gradually.",
+                    Patterns::Selection("crossing|crack spacing|tapered crack spacing"));
       add_parameter(prm, "Curvature yield weight", b.curvature_yield_weight,
                     "Weight of the yield reduction by the dowel's bending [-]; 0: none.",
                     Patterns::Double(0.0, 1.0));
@@ -211,10 +213,11 @@ namespace rc_fdem::app
         if (b.curvature_length == 0.0 && b.foundation_coefficient <= 0.0)
           throw InputError(file, section + "/Foundation coefficient",
                            "must be positive when 'Curvature length' is 0");
-        b.pull_out_in_zones = b.pull_out_text == "crack spacing";
+        b.pull_out_tapered  = b.pull_out_text == "tapered crack spacing";
+        b.pull_out_in_zones = b.pull_out_text == "crack spacing" || b.pull_out_tapered;
         if (b.pull_out_in_zones && b.crack_spacing <= 0.0)
           throw InputError(file, section + "/Pull-out zone",
-                           "'crack spacing' needs a positive 'Crack spacing' (with 0, l_cr is "
+                           "'" + b.pull_out_text + "' needs a positive 'Crack spacing' (with 0, l_cr is "
                            "half the element size at each crossing and the zone would be a "
                            "property of the mesh)");
         if (!b.probe_text.empty())

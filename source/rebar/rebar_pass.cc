@@ -51,12 +51,22 @@ namespace rc_fdem::rebar
     auto &J = bar_joints;
     J.window_begin.assign(1, 0);
     J.window_member.clear();
+    J.window_weight.clear();
     const bool zoned = J.position.size() == J.n && J.zone_reach.size() == J.n && J.bar_copy.size() == J.n;
+    const bool any_taper = zoned && J.zone_tapered.size() == J.n &&
+                           std::any_of(J.zone_tapered.begin(), J.zone_tapered.end(), [](auto t) { return t != 0; });
     const double largest_reach =
       zoned && J.n > 0 ? *std::max_element(J.zone_reach.begin(), J.zone_reach.end()) : 0.0;
-    const auto together = [&](const unsigned int j, const unsigned int k) {
-      return J.bar_copy[k] == J.bar_copy[j] && J.zone_reach[j] > 0.0 && J.zone_reach[k] > 0.0 &&
-             std::abs(J.position[k] - J.position[j]) <= J.zone_reach[j] + J.zone_reach[k];
+    // a tapered window reaches twice as far, its weight falling linearly to zero there
+    const double scan = any_taper ? 2.0 : 1.0;
+    const auto weight = [&](const unsigned int j, const unsigned int k) {
+      if (J.bar_copy[k] != J.bar_copy[j] || !(J.zone_reach[j] > 0.0) || !(J.zone_reach[k] > 0.0))
+        return 0.0;
+      const double distance = std::abs(J.position[k] - J.position[j]);
+      const double reach    = J.zone_reach[j] + J.zone_reach[k];
+      if (any_taper && (J.zone_tapered[j] || J.zone_tapered[k]))
+        return distance < 2.0 * reach ? 1.0 - distance / (2.0 * reach) : 0.0;
+      return distance <= reach ? 1.0 : 0.0;
     };
     // within a bar the crossings are in order of position: scan outwards from j as far as
     // its own reach plus the largest, members in index order (the order of the sums)
@@ -66,20 +76,36 @@ namespace rc_fdem::rebar
           {
             unsigned int first = j;
             while (first > 0 && J.bar_copy[first - 1] == J.bar_copy[j] &&
-                   J.position[j] - J.position[first - 1] <= J.zone_reach[j] + largest_reach)
+                   J.position[j] - J.position[first - 1] <= scan * (J.zone_reach[j] + largest_reach))
               --first;
             unsigned int last = j + 1;
             while (last < J.n && J.bar_copy[last] == J.bar_copy[j] &&
-                   J.position[last] - J.position[j] <= J.zone_reach[j] + largest_reach)
+                   J.position[last] - J.position[j] <= scan * (J.zone_reach[j] + largest_reach))
               ++last;
             for (unsigned int k = first; k < last; ++k)
-              if (k == j || together(j, k))
-                J.window_member.push_back(k);
+              if (const double w = k == j ? 1.0 : weight(j, k); w > 0.0)
+                J.window_member.push_back(k), J.window_weight.push_back(w);
           }
         else
-          J.window_member.push_back(j);
+          J.window_member.push_back(j), J.window_weight.push_back(1.0);
         J.window_begin.push_back(J.window_member.size());
       }
+    // the weights are symmetric, so a crossing's weight in the windows that hold it is the
+    // sum over its own window
+    J.weight_in_windows.assign(J.n, 0.0);
+    for (unsigned int j = 0; j < J.n; ++j)
+      for (unsigned int i = J.window_begin[j]; i < J.window_begin[j + 1]; ++i)
+        J.weight_in_windows[j] += J.window_weight[i];
+  }
+
+  double
+  RebarPass::window_weight(const unsigned int j, const unsigned int k) const
+  {
+    const auto &J = bar_joints;
+    for (unsigned int i = J.window_begin[j]; i < J.window_begin[j + 1]; ++i)
+      if (J.window_member[i] == k)
+        return J.window_weight[i];
+    return 0.0;
   }
 
   void
@@ -194,11 +220,10 @@ namespace rc_fdem::rebar
       {
         if (!pulls_out[j])
           continue;
-        double       W = 0.0;
-        unsigned int m = 0;
+        double W = 0.0, m = 0.0; // the weighted sum of the openings and of the weights
         for (unsigned int i = J.window_begin[j]; i < J.window_begin[j + 1]; ++i)
           if (const unsigned int k = J.window_member[i]; pulls_out[k])
-            W += opening_now[k], ++m;
+            W += J.window_weight[i] * opening_now[k], m += J.window_weight[i];
         const auto [ux, uy] = crossing_direction(j);
         const double t = gap_y_now[j] * ux - gap_x_now[j] * uy; // transverse displacement
         const BondSlipLaw &bond  = bond_laws[J.bond_law[j]];
@@ -229,7 +254,7 @@ namespace rc_fdem::rebar
             double N = 0.0; // the sum of the shares of the windows that hold j
             for (unsigned int i = J.window_begin[j]; i < J.window_begin[j + 1]; ++i)
               if (const unsigned int k = J.window_member[i]; pulls_out[k])
-                N += window_share[k];
+                N += J.window_weight[i] * window_share[k];
             const double V      = J.dowel_force[j];
             const auto [ux, uy] = crossing_direction(j);
             rx = N * ux - V * uy, ry = N * uy + V * ux;
@@ -358,7 +383,7 @@ namespace rc_fdem::rebar
         // d N / d w of the open joint at zero slip: A E_s (1/2) K_fc / (2 D alpha); in a
         // bond window of m crossings the coupled stiffness is at most m times that on
         // each crossing's own opening (Cauchy-Schwarz on the summed opening)
-        const double slip_tangent = window_size(j) * J.area[j] * E_s * bond.strength_factor_kfc() /
+        const double slip_tangent = J.weight_in_windows[j] * J.area[j] * E_s * bond.strength_factor_kfc() /
                                     (4.0 * bond.bar_diameter() * J.adjacent_factor[j]);
         // along the bar: the bonded penalty or the open joint's slip tangent; across it: the
         // bonded penalty or the dowels

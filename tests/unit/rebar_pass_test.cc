@@ -136,6 +136,10 @@ TEST(RebarInput, ErrorsNameFileEntryAndProblem)
                                                        " set Pull-out zone = crack spacing\n")))
               .find("entry 'Bar b/Pull-out zone': 'crack spacing' needs a positive 'Crack spacing'"),
             std::string::npos);
+  EXPECT_NE(error_of(block_scene("b", bar_section("b", " set End point = 0.1, 0.05\n"
+                                                       " set Pull-out zone = tapered crack spacing\n")))
+              .find("entry 'Bar b/Pull-out zone': 'tapered crack spacing' needs a positive 'Crack spacing'"),
+            std::string::npos);
   EXPECT_NE(error_of(block_scene("b", bar_section("b", " set End point = 0.1, 0.05\n set Pull-out zone = zones\n")))
               .find("Pull-out zone"),
             std::string::npos);
@@ -394,6 +398,48 @@ TEST(RebarPass, TheOpenCrossingsOfABondZonePullOutAsOneCrack)
   EXPECT_NEAR(per_crossing.joint_axial_force(a), slip_law_force(per_crossing, a, 0.5 * w), 1e-9 * alone);
 }
 
+TEST(RebarPass, ATaperedZoneWeighsItsNeighboursByTheirDistance)
+{
+  // 'tapered crack spacing', l_cr = 0.09 m: crossing k counts in j's zone with the weight
+  // 1 - d / l_cr (d their distance along the bar), so the window reaches to 0.09 m.
+  app::Model m;
+  rebar::RebarPass p = zoned_bar("tapered crack spacing", m);
+  const unsigned int a = crossing_at(p, m, 0.2), b = crossing_at(p, m, 0.24), c = crossing_at(p, m, 0.32);
+  // 0.11 to 0.29 (the crossings 0.09 m away weigh nothing, or round-off)
+  EXPECT_GE(p.window_size(a), 17u);
+  EXPECT_LE(p.window_size(a), 19u);
+  EXPECT_NEAR(p.window_weight(a, crossing_at(p, m, 0.28)), 1.0 / 9.0, 1e-12);
+  const double k_ab = 1.0 - 0.04 / 0.09, k_bc = 1.0 - 0.08 / 0.09;
+  EXPECT_NEAR(p.window_weight(a, b), k_ab, 1e-12);
+  EXPECT_NEAR(p.window_weight(b, a), k_ab, 1e-12);
+  EXPECT_NEAR(p.window_weight(b, c), k_bc, 1e-12);
+  EXPECT_EQ(p.window_weight(a, c), 0.0); // 0.12 m apart
+  // the time step's bound: the weights of a's window, 1 + 2 (8/9 + 7/9 + ... + 1/9) = 9
+  EXPECT_NEAR(p.bar_joints.weight_in_windows[a], 9.0, 1e-12);
+
+  // a, b and c open by w each: W_j = sum_k K_jk w_k, m_j = sum_k K_jk, and each crossing
+  // carries N_k = sum_j K_jk F_j(W_j) / m_j
+  const double w = 2e-5;
+  const NodalState s = opened_at(m, {0.2, 0.24, 0.32}, {w, w, w});
+  NodalLoads loads;
+  loads.resize(m.mesh.n_nodes());
+  p.add_forces(s, loads, 0.0, 0.0, true);
+  const double m_a = 1.0 + k_ab, m_b = 1.0 + k_ab + k_bc, m_c = 1.0 + k_bc;
+  const double F_a = slip_law_force(p, a, 0.5 * w * m_a), F_b = slip_law_force(p, b, 0.5 * w * m_b),
+               F_c = slip_law_force(p, c, 0.5 * w * m_c);
+  const double N_a = F_a / m_a + k_ab * F_b / m_b, N_b = k_ab * F_a / m_a + F_b / m_b + k_bc * F_c / m_c,
+               N_c = k_bc * F_b / m_b + F_c / m_c;
+  EXPECT_NEAR(p.joint_axial_force(a), N_a, 1e-9 * N_a);
+  EXPECT_NEAR(p.joint_axial_force(b), N_b, 1e-9 * N_b);
+  EXPECT_NEAR(p.joint_axial_force(c), N_c, 1e-9 * N_c);
+  EXPECT_NEAR(p.bar_joints.slip[b], 0.5 * w * m_b, 1e-15);
+  // the hard zone of the same l_cr takes c out of b's zone and b wholly into a's
+  app::Model m_hard;
+  rebar::RebarPass hard = zoned_bar("crack spacing", m_hard);
+  hard.add_forces(s, loads, 0.0, 0.0, true);
+  EXPECT_GT(std::abs(hard.joint_axial_force(b) - p.joint_axial_force(b)), 1e-3 * N_b);
+}
+
 TEST(RebarPass, ACycleOfOpeningsInOverlappingBondZonesDoesNoWork)
 {
   // Three crossings 0.04 m apart: a with b, b with a and c, c with b (a and c are 0.08 m
@@ -402,8 +448,11 @@ TEST(RebarPass, ACycleOfOpeningsInOverlappingBondZonesDoesNoWork)
   // coupling that is the gradient of a potential returns all the work it took; one that
   // is not (each crossing the law at its own window's opening) gains or loses energy
   // in every cycle.
+  for (const std::string zone : {"crack spacing", "tapered crack spacing"})
+  {
+  SCOPED_TRACE(zone);
   app::Model m;
-  rebar::RebarPass p = zoned_bar("crack spacing", m);
+  rebar::RebarPass p = zoned_bar(zone, m);
   const std::vector<double> cuts = {0.2, 0.24, 0.28};
   const double mean = 6e-5, amplitude = 5e-5; // pull-out up to 1.7e-4 m in a's window
   const auto openings = [&](const double angle) {
@@ -444,4 +493,5 @@ TEST(RebarPass, ACycleOfOpeningsInOverlappingBondZonesDoesNoWork)
   ASSERT_LT(largest_strain, p.steel_laws[0].yield_strain());
   ASSERT_GT(largest, 1e-3); // J
   EXPECT_LT(std::abs(total_work() - at_start), 1e-5 * largest);
+  }
 }

@@ -53,6 +53,7 @@ namespace rc_fdem::app
     double       crack_spacing          = 0.0;    // l_cr of eqs. 12-13, m; 0: h / 2 per joint (paper)
     std::string  pull_out_text = "crossing";       // the 'Pull-out zone' entry
     bool         pull_out_in_zones = false;        // crossings within l_cr / 2 pull out as one crack
+    bool         pull_out_tapered  = false;        // ... with weights tapering to zero at l_cr
     std::string  probe_text;                      // the 'Strain probe' entry: empty, or 'x, y'
     bool         probe = false;                   // strain probe near (probe_x, probe_y)
     double       probe_x = 0.0, probe_y = 0.0;

@@ -73,6 +73,11 @@ namespace rc_fdem::rebar
     std::vector<double>       position;   // distance along its bar from the bar's start, m
     std::vector<double>       zone_reach; // l_cr / 4, or 0, m
     std::vector<unsigned int> bar_copy;   // running index of the physical bar
+    // Tapered zones (empty: none): crossing k then counts in j's zone with the weight
+    // 1 - |position_j - position_k| / (2 (zone_reach_j + zone_reach_k)), down to zero at
+    // l_cr, instead of 1 out to l_cr / 2: the same zone in the dense limit, but a crossing
+    // near the zone's edge enters it gradually with its distance.
+    std::vector<unsigned char> zone_tapered;
 
     std::vector<BarJointStatus> status;
     std::vector<SteelState>     steel;
@@ -84,8 +89,11 @@ namespace rc_fdem::rebar
     std::vector<double> slip, dowel_force;  // last pass: pull-out S (m), dowel shear (N)
 
     // Fixed, from the bond-zone data: the crossings each crossing may pull out with
-    // (itself included), as lists window_member[window_begin[j] .. window_begin[j + 1]).
+    // (itself included), as lists window_member[window_begin[j] .. window_begin[j + 1]),
+    // with their weights window_weight (1, or the taper's), and per crossing the sum of
+    // the weights it has in the windows that hold it (the time step's bound).
     std::vector<unsigned int> window_begin, window_member;
+    std::vector<double>       window_weight, weight_in_windows;
   };
 
   /** A history column: bar strain of one element and of one bar joint near a point. */
@@ -179,6 +187,10 @@ namespace rc_fdem::rebar
     {
       return bar_joints.window_begin[j + 1] - bar_joints.window_begin[j];
     }
+
+    /** The weight of crossing k in the window of crossing j (0 if not a member). */
+    double
+    window_weight(unsigned int j, unsigned int k) const;
 
   private:
     // Scratch of a pass, per bar joint: gap, opening along the bar, whether it pulls out
