@@ -34,10 +34,13 @@ ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 
 BARS = ("bottom", "top", "stirrups")
 VARIANTS = {
-    # the scene as make_scene.py writes it (since session 8 with 'Crack spacing' 0.18 m)
+    # the scene as make_scene.py writes it (since session 21: 'Crack spacing' 0.18 m on the
+    # stirrups, the paper's h / 2 on the bottom and top bars)
     "base": {},
     # the paper's l_cr = h / 2 at each bar joint (the shipped choice before session 8)
     "paper_crack_spacing": {f"Bar {b}": {"Crack spacing": "0"} for b in BARS},
+    # 0.18 m on every bar (the shipped choice from session 8 to 20)
+    "member_crack_spacing": {f"Bar {b}": {"Crack spacing": "0.18"} for b in BARS},
     "no_rate": {"Material concrete": {"Strain rate effect": "false"}},
     "no_interlock": {"Material concrete": {"Aggregate interlock": "false"}},
     "no_damping": {"Material concrete": {"Element damping ratio": "0"}},
@@ -58,7 +61,12 @@ VARIANTS = {
                          "Bar stirrups": {"Crack spacing": "0.18"}},
     # the open crossings of a bar within l_cr / 2 of each other pull out as one crack
     # (doc/theory/reinforcement.md 5.9; session 20: 11.7 mm +-14 % over 35-17.5 mm)
-    "bond_zones": {f"Bar {b}": {"Pull-out zone": "crack spacing"} for b in BARS},
+    "bond_zones": {f"Bar {b}": {"Crack spacing": "0.18", "Pull-out zone": "crack spacing"} for b in BARS},
+    "tapered_zones": {f"Bar {b}": {"Crack spacing": "0.18", "Pull-out zone": "tapered crack spacing"}
+                      for b in BARS},
+    # zones on the bottom and top bars only, the stirrups each crossing a crack
+    "chord_zones": {f"Bar {b}": {"Crack spacing": "0.18", "Pull-out zone": "crack spacing"}
+                    for b in ("bottom", "top")},
     "elastic_steel": {"Steel longitudinal": {"Yield stress": "4640e6", "Ultimate stress": "6300e6"},
                       "Steel stirrup": {"Yield stress": "6050e6", "Ultimate stress": "6520e6"}},
 }

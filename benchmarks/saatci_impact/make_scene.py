@@ -73,6 +73,10 @@ arguments.add_argument("--bond-zones", action="store_true",
                        help="the open crossings of a bar within l_cr / 2 of each other pull out as one "
                             "crack ('Pull-out zone = crack spacing', doc/theory/reinforcement.md 5.9; "
                             "not mesh-converged yet: doc/validation_impact.md)")
+arguments.add_argument("--chord-crack-spacing", type=float, default=0.0,
+                       help="l_cr [m] of the bottom and top bars in the adjacent-crack reduction "
+                       "(default 0: the paper's h / 2 at each crossing; 0.18 was the shipped value "
+                       "before session 21); the stirrups keep 0.18 m")
 arguments.add_argument("--no-stirrups", action="store_true",
                        help="the beam without its stirrups: no 'Bar stirrups' line, Bars = bottom, top")
 arguments.add_argument("--shipped", action="store_true",
@@ -238,9 +242,13 @@ else:
                     f"{2e3 * h:g} mm).\n")
     if args.structured_steel:
         mesh_comment += "# The steel bodies: generated rectangles (--structured-steel).\n"
-# l_cr of the adjacent-crack reduction (paper eqs. 12-13) as a property of the member, not
-# h / 2: fib MC 2010 7.6.4 mean crack spacing of the bottom bars, (2/3) 2 (c + phi / (4 x 1.8
-# rho_s,ef)) with c = 38 mm, phi = 29.9 mm, rho_s,ef = 1400 / (250 x 2.5 x 53) (doc/mesh_convergence.md)
+# l_cr of the adjacent-crack reduction (paper eqs. 12-13). The stirrups: the member's crack
+# spacing, fib MC 2010 7.6.4 (2/3) 2 (c + phi / (4 x 1.8 rho_s,ef)) with c = 38 mm, phi = 29.9
+# mm, rho_s,ef = 1400 / (250 x 2.5 x 53), 0.18 m: they cross isolated diagonal cracks (alpha = 1;
+# with h / 2 a stirrup ruptures at a 0.24 mm crack, doc/mesh_convergence.md). The bottom and top
+# bars: the paper's h / 2 (0), since the model opens nearly every crossing of a chord; with
+# 0.18 m there each crossing pulls out as an isolated crack and the static beam does not reach
+# its flexural capacity (doc/validation_impact.md, "Session 21"). --chord-crack-spacing sets it.
 CRACK_SPACING = 0.18
 spacing = specimen["stirrup_spacing"]
 # stirrups symmetric about midspan, none on it (s/2 + k s), at least 110 mm from the ends
@@ -275,8 +283,11 @@ c_MPa = 2 * f_t_MPa
 G_f = concrete["G_f"]
 G_II = 10 * G_f
 n_stirrups = 2 * per_side
-bars = bar_sections(-2.41, 2.41, 0.0125, first_stirrup, n_stirrups, spacing, crack_spacing=CRACK_SPACING,
-                    bond_zones=args.bond_zones)
+chord_crack_spacing = CRACK_SPACING if args.bond_zones else args.chord_crack_spacing
+chord_comment = (f"of the bottom and top bars {chord_crack_spacing:g} m" if chord_crack_spacing else
+                 "of the bottom and top bars the paper's h / 2\n# (doc/validation_impact.md, \"Session 21\")")
+bars = bar_sections(-2.41, 2.41, 0.0125, first_stirrup, n_stirrups, spacing, crack_spacing=chord_crack_spacing,
+                    stirrup_crack_spacing=CRACK_SPACING, bond_zones=args.bond_zones)
 bar_names = "bottom, top, stirrups"
 stirrups_comment = ""
 if args.no_stirrups:  # the stirrups' bar line (with its comment) left out
@@ -293,8 +304,8 @@ scene = f"""# Toronto drop-weight test {name} (Saatci & Vecchio 2009), first imp
 # hold-downs are {supports_comment}; friction 0.3 at every contact;
 # E_c = 2 f_c / eps_0; G_f = 73 f_c^0.18 (fib MC 2010); c = 2 f_t; viscous damping critical
 # in each triangle's highest mode (it damps the mesh-scale ringing; doc/damping.md);
-# eps_sh, eps_u of the steels assumed; crack spacing of the bars 0.18 m (fib MC 2010,
-# doc/theory/reinforcement.md 2.5);
+# eps_sh, eps_u of the steels assumed; crack spacing of the stirrups 0.18 m (fib MC 2010,
+# doc/theory/reinforcement.md 2.5), {chord_comment};
 # {interlock_comment}
 {mesh_comment}{measured}set Name        = {scene_name}
 set Materials   = concrete, steel

@@ -2,9 +2,9 @@
 """The bars' crack spacing in the slowly loaded SS2a beam (doc/validation_impact.md, "A lead").
 
 Runs tests/scenes/saatci_static/ss2a.prm (half of SS2a, 50 mm cells, the plate pushed down
-at 0.1 m/s) three times: as it is (every bar at the paper's l_cr = h / 2), with
-`Crack spacing = 0.18` for every bar (the impact scenes' value), and with 0.18 for the
-stirrups only. Prints, per run, the plate load P (2 x the plate nodes' reaction) and the
+at 0.1 m/s) three times: with every bar at the paper's l_cr = h / 2, with
+`Crack spacing = 0.18` for every bar (the impact scenes' value before session 21), and with
+0.18 for the stirrups only (the scene and the impact scenes since session 21). Prints, per run, the plate load P (2 x the plate nodes' reaction) and the
 largest crack strains of the bottom bars and the stirrups at 5, 10, 11.2 and 15 mm of
 deflection, the largest load, and how many bar joints of the bottom bar are open at 15 mm
 (read from bars-00003.vtu, the snapshot at 0.15 s). About 2 min per run on one thread.
@@ -25,9 +25,9 @@ from concurrent.futures import ThreadPoolExecutor
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SCENE = ROOT / "tests" / "scenes" / "saatci_static" / "ss2a.prm"
 VARIANTS = {
-    "h / 2 for every bar (the scene)": None,
+    "h / 2 for every bar": (),
     "0.18 m for every bar": ("bottom", "top", "stirrups"),
-    "0.18 m for the stirrups only": ("stirrups",),
+    "0.18 m for the stirrups only (the scene)": ("stirrups",),
 }
 DEFLECTIONS_MM = (5.0, 10.0, 11.2, 15.0)
 
@@ -35,7 +35,8 @@ DEFLECTIONS_MM = (5.0, 10.0, 11.2, 15.0)
 def write_variant(folder, bars):
     text = SCENE.read_text()
     text = text.replace("set Directory        = out", "set Directory        = output")
-    for bar in bars or ():
+    text = text.replace("  set Crack spacing = 0.18\n", "")  # every bar at h / 2, then the variant's
+    for bar in bars:
         text = text.replace(f"subsection Bar {bar}\n", f"subsection Bar {bar}\n  set Crack spacing = 0.18\n")
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "ss2a.prm").write_text(text)

@@ -50,16 +50,23 @@ end
 
 
 def bar_sections(x_start, x_end, strain_probe_x, first_stirrup, n_stirrups, spacing, depth=0.41,
-                 cover_centroid=0.053, crack_spacing=None, bond_zones=False):
+                 cover_centroid=0.053, crack_spacing=None, bond_zones=False, stirrup_crack_spacing="same"):
     """Bars bottom and top (2 No. 30 each) from x_start to x_end, a strain probe on the bottom
     line, and n_stirrups closed D6 stirrups from first_stirrup at the given spacing; with
-    crack_spacing [m], every bar line gets that 'Crack spacing' (else the paper's h / 2), and
-    with bond_zones its open crossings within l_cr / 2 of each other pull out as one crack
-    ('Pull-out zone = crack spacing', doc/theory/reinforcement.md 5.9)."""
+    crack_spacing [m], the bottom and top lines get that 'Crack spacing' (else the paper's
+    h / 2), and the stirrups stirrup_crack_spacing (default: the same); with bond_zones the
+    open crossings of a line with a crack spacing within l_cr / 2 of each other pull out as
+    one crack ('Pull-out zone = crack spacing', doc/theory/reinforcement.md 5.9)."""
     n = number
-    l_cr = f"\n  set Crack spacing = {n(crack_spacing)}" if crack_spacing else ""
-    if crack_spacing and bond_zones:
-        l_cr += "\n  set Pull-out zone = crack spacing"
+
+    def l_cr_entries(value):
+        text = f"\n  set Crack spacing = {n(value)}" if value else ""
+        if value and bond_zones:
+            text += "\n  set Pull-out zone = crack spacing"
+        return text
+
+    l_cr = l_cr_entries(crack_spacing)
+    l_cr_stirrups = l_cr if stirrup_crack_spacing == "same" else l_cr_entries(stirrup_crack_spacing)
     return f"""# 2 No. 30 (700 mm^2 each) at 53 mm from the bottom and from the top face
 subsection Bar bottom
   set Steel        = longitudinal
@@ -90,5 +97,5 @@ subsection Bar stirrups
   set Bar diameter = 0.00702
   set Bar area     = 38.71e-6
   set Copies       = {n_stirrups}
-  set Copy offset  = {n(spacing)}, 0{l_cr}
+  set Copy offset  = {n(spacing)}, 0{l_cr_stirrups}
 end"""
