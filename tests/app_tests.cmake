@@ -454,6 +454,15 @@ if(EXISTS /usr/bin/python3)
                        PROCESSORS 2 TIMEOUT 300)
 endif()
 
+# One bar parameter set: the static flexure scenes (rebar_beam_test, rebar_beam_flexure_test)
+# give each bar line the crack-spacing entries of the shipped impact scenes, so that they
+# check the bar setting the impact scenes use (tests/scripts/check_bar_settings.py).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME app.validation.one_bar_parameter_set
+           COMMAND /usr/bin/python3 ${RC_APP_SCRIPTS}/check_bar_settings.py ${CMAKE_SOURCE_DIR})
+  set_tests_properties(app.validation.one_bar_parameter_set PROPERTIES LABELS "validation;rebar")
+endif()
+
 # ------------------------------------------------------------------ energy ledger
 # summary.json's "energy", every term of the last history step by name: the terms add up to
 # the residual, each force pass's stored energy is its history.csv column of that step
