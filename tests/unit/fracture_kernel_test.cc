@@ -413,7 +413,7 @@ TEST(FractureKernel, StrengthFactorRisesAtTheSameRateForAnyTimeStep)
 namespace
 {
   void
-  expect_fast_pass_is_the_per_point_law(const bool rate_effect)
+  expect_fast_pass_is_the_per_point_law(const bool rate_effect, const bool shear_softening = true)
   {
     std::ostringstream s;
     s << "set Name = many\nset Materials = c\nset Bodies = b\n"
@@ -424,12 +424,14 @@ namespace
       << (rate_effect ? " set Strain rate effect = true\n set Maximum strength factor = 2\n"
                         " set Maximum strength factor rate = 1e5\n" :
                         "")
+      << (shear_softening ? "" : " set Shear softening = false\n")
       << "end\nsubsection Body b\n set Material = c\n set Upper right corner = 0.04, 0.02\n"
          " set Element size = 0.0025\nend\n";
     app::Model m     = test_support::model_from_text(s.str(), "many_joints");
     auto      &group = m.fracture_groups.at(0);
     ASSERT_GT(group.joints.n_joints, 150u); // more than one chunk of 128
     ASSERT_EQ(group.strain_rate_effect, rate_effect);
+    ASSERT_EQ(group.shear_softening, shear_softening);
     const double limit = joints::tensile_elastic_limit(group.law, group.law.max_element_size);
     const std::vector<double> x0 = m.state.x, y0 = m.state.y;
     const double              dt = 1e-7;
@@ -437,6 +439,7 @@ namespace
     std::mt19937                           random(2024);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     unsigned int n_fast = 0, n_full = 0, n_compared = 0, n_slow = 0, n_between = 0;
+    unsigned int n_softened = 0; // damaged before and after, the damage unchanged (loop 1c)
     std::vector<double> offset_x(x0.size(), 0.0), offset_y(y0.size(), 0.0);
     for (unsigned int step = 0; step < 300; ++step)
       {
@@ -488,8 +491,12 @@ namespace
                 n_slow += rate <= joints::dif_static_strain_rate;
                 n_between += rate > joints::dif_static_strain_rate && factor < up && factor > down;
               }
-            const auto t = joints::evaluate_concrete_joint(group.law, h[q / 2], after.opening,
-                                                           after.sliding, factor, law_state);
+            const double damage_before = law_state.damage;
+            auto t = joints::evaluate_concrete_joint(group.law, h[q / 2], after.opening,
+                                                     shear_softening ? after.sliding : 0.0, factor, law_state);
+            if (!shear_softening) // the pass's own rule (concrete_joint_pass.h, loop 2)
+              t.shear = joints::is_broken(law_state) ? 0.0 : group.law.tangential_penalty / h[q / 2] * after.sliding;
+            n_softened += damage_before > 0.0 && damage_before < 1.0 && law_state.damage == damage_before;
             ASSERT_EQ(std::memcmp(&t.normal, &after.normal_traction, sizeof(double)), 0) << q;
             ASSERT_EQ(std::memcmp(&t.shear, &after.shear_traction, sizeof(double)), 0) << q;
             ASSERT_EQ(std::memcmp(&law_state, &after.law, sizeof(law_state)), 0) << q;
@@ -499,15 +506,17 @@ namespace
         // drop the broken joints as the solver does, so the next pass sees live joints only
         joints::remove_broken_joints(group, m.slots, m.state, 0.0, step);
       }
-    std::printf("fast pass vs law%s: %u point evaluations compared bit for bit (%u stayed intact, "
-                "%u damaged or past a limit), %zu joints broken",
-                rate_effect ? " (rate effect)" : "", n_compared, n_fast, n_full, group.broken.size());
+    std::printf("fast pass vs law%s%s: %u point evaluations compared bit for bit (%u stayed intact, "
+                "%u damaged or past a limit, of which %u damaged without growth), %zu joints broken",
+                rate_effect ? " (rate effect)" : "", shear_softening ? "" : " (no shear softening)", n_compared,
+                n_fast, n_full, n_softened, group.broken.size());
     if (rate_effect)
       std::printf("; intact points at or below rate_s %u, with a factor inside the limiter's bounds %u",
                   n_slow, n_between);
     std::printf("\n");
     EXPECT_GT(n_fast, 10000u);
     EXPECT_GT(n_full, 10000u);
+    EXPECT_GT(n_softened, 10000u); // the vectorised softened branch (loop 1c) is exercised
     EXPECT_GT(group.broken.size(), 50u);
     if (rate_effect)
       {
@@ -525,6 +534,12 @@ TEST(FractureKernel, FastPassIsBitIdenticalToThePerPointLaw)
 TEST(FractureKernel, FastPassWithTheRateEffectIsBitIdenticalToThePerPointLaw)
 {
   expect_fast_pass_is_the_per_point_law(true);
+}
+
+TEST(FractureKernel, FastPassWithoutShearSofteningIsBitIdenticalToThePerPointLaw)
+{
+  expect_fast_pass_is_the_per_point_law(false, false);
+  expect_fast_pass_is_the_per_point_law(true, false);
 }
 
 // Broken at both Gauss points and open there, but crossed near one end (the faces

@@ -15,7 +15,11 @@
 //   1. frame, separations and the intact elastic tractions (vectorised), with a
 //      flag on every point below both elastic limits; with the rate effect, loop
 //      1b does the tractions, at the strength factor of the tabulated DIF (no pow);
-//   2. the full law (damage, exp, mixed mode, strain rate) for all other points;
+//   1c. the points sorted once into lists: the damaged ones (0 < D < 1) go through the
+//      law's softened branch, vectorised over their list (detail::SoftenedLaw), where their
+//      damage does not grow;
+//   2. the full law (damage growth, exp, mixed mode, strain rate) for the other listed
+//      points, after the frames of the joints turned apart or broken at both points;
 //   3. forces into the slots (vectorised);
 //   4. work of the step and the points' last separation and traction (vectorised), the
 //      work summed in joint order.
@@ -118,6 +122,91 @@ namespace rc_fdem::joints
       normal_only(const double h, const double opening, const double sliding) const
       {
         return normal_only_at_factor(h, opening, sliding, 1.0);
+      }
+    };
+
+    /**
+     * evaluate_concrete_joint() for a damaged point (0 < D < 1) whose damage does not grow
+     * in this evaluation, written out so that a loop over such points can vectorise: the
+     * same operations in the same order (current_strength at the frozen factor, the trial
+     * damage, then the law's normal and shear branches), hence the same bits. `z` is
+     * max(hordijk_z(D), 0), which the caller finds outside the vector loop (exp). `grows`
+     * is 1 where the trial damage exceeds D: the caller then runs the law itself and ignores
+     * the rest. Without shear softening the law sees no sliding (`sliding_seen` 0), as the
+     * pass calls it.
+     */
+    struct SoftenedLaw
+    {
+      // the law's constants, copied once outside the loop (a constant read through the
+      // parameters inside it became a masked load, which stops GCC 12 from vectorising)
+      double normal_penalty, tangential_penalty, cohesion, friction_coefficient, tensile_strength;
+      double tensile_limit_per_size, inv_tensile_limit_per_size, inv_tangential_penalty;
+      double normal_softening_a, normal_softening_b, shear_softening_a, shear_softening_b;
+      double inv_reload_stiffness_ratio;
+
+      explicit SoftenedLaw(const ConcreteJointParameters &p)
+        : normal_penalty(p.normal_penalty)
+        , tangential_penalty(p.tangential_penalty)
+        , cohesion(p.cohesion)
+        , friction_coefficient(p.friction_coefficient)
+        , tensile_strength(p.tensile_strength)
+        , tensile_limit_per_size(p.tensile_limit_per_size)
+        , inv_tensile_limit_per_size(p.inv_tensile_limit_per_size)
+        , inv_tangential_penalty(p.inv_tangential_penalty)
+        , normal_softening_a(p.normal_softening_a)
+        , normal_softening_b(p.normal_softening_b)
+        , shear_softening_a(p.shear_softening_a)
+        , shear_softening_b(p.shear_softening_b)
+        , inv_reload_stiffness_ratio(p.inv_reload_stiffness_ratio)
+      {}
+
+      struct Result
+      {
+        double normal, shear, residual_fraction, secant_fraction;
+        double grows; // 1 or 0 (a bool stops GCC 12 from vectorising the caller's loop)
+      };
+
+      Result
+      evaluate(const double h, const double normal_opening, const double sliding_seen, const double damage,
+               const double k, const double z, const double envelope_opening, const double residual_fraction,
+               const double secant_fraction) const
+      {
+        const SoftenedLaw &p = *this;
+        // current_strength() with D > 0: the frozen factor k
+        const double inv_h             = 1.0 / h;
+        const double stiffness         = p.normal_penalty * inv_h;
+        const double compression       = stiffness * std::max(-normal_opening, 0.0);
+        const double shear_strength    = k * (p.cohesion + p.friction_coefficient * compression);
+        const double inv_k             = 1.0 / k;
+        const double tangential        = p.tangential_penalty * inv_h;
+        const double tensile           = k * p.tensile_strength;
+        const double tensile_limit     = p.tensile_limit_per_size * k * h;
+        const double inv_tensile_limit = p.inv_tensile_limit_per_size * inv_k * inv_h;
+        const double shear_limit       = h * shear_strength * p.inv_tangential_penalty;
+        // evaluate_concrete_joint()
+        const double slip          = std::abs(sliding_seen);
+        const double x             = normal_opening * inv_tensile_limit;
+        const double elastic_shear = tangential * slip;
+        const double inv_normal_length = k / (p.normal_softening_a - p.normal_softening_b * h * k * k);
+        const double inv_shear_length  = k / (p.shear_softening_a - p.shear_softening_b * h * k * k);
+        const double xi_n  = std::max(normal_opening - tensile_limit, 0.0) * inv_normal_length;
+        const double xi_s  = std::max(slip - shear_limit, 0.0) * inv_shear_length;
+        const double trial = std::sqrt(xi_n * xi_n + xi_s * xi_s);
+        const double grows = trial > damage ? 1.0 : 0.0;
+        const double r     = normal_opening <= 0.0 ? 0.0 : residual_fraction;
+        const double x_env = envelope_opening * inv_tensile_limit;
+        const double inv_c = r > 0.0 ? p.inv_reload_stiffness_ratio : 1.0;
+        // (the divisions of secant_ratio() and of the secant's drop are done whatever the
+        // branch, then selected: GCC does not if-convert a division, which may trap)
+        const double inv_x_env = 1.0 / std::max(x_env, 1.0);
+        const double secant    = x_env < 1.0 ? 2.0 - x_env : inv_x_env; // secant_ratio(x_env)
+        const double line      = secant * std::max(x - r * x_env, 0.0) * inv_c;
+        const double tension   = z * tensile * std::min(prepeak_shape(x), line);
+        const double normal    = normal_opening < 0.0 ? stiffness * normal_opening : tension;
+        const double dropped   = shear_strength / elastic_shear;
+        const double fraction  = secant_fraction * elastic_shear > shear_strength ? dropped : secant_fraction;
+        const double shear = z * fraction * elastic_shear;
+        return {normal, std::copysign(shear, sliding_seen), r, fraction, grows};
       }
     };
   } // namespace detail
@@ -253,11 +342,75 @@ namespace rc_fdem::joints
             }
         }
 
+    // Which points need more than loop 1's tractions, listed once (no branch per point):
+    // the damaged points (0 < D < 1) of joints whose faces have not turned apart go to the
+    // vectorised softened branch (1c), every other point that is not intact and below both
+    // elastic limits, or whose joint turned apart, to the law (2). With the rate effect an
+    // intact point below its limits keeps loop 1b's factor. (The damage is read here, not
+    // in loop 1: its strided load stopped GCC from vectorising loop 1.)
+    alignas(64) int softened[2 * chunk], at_law[2 * chunk];
+    unsigned int    n_softened = 0, n_at_law = 0;
+    for (unsigned int q = 0; q < 2 * n; ++q)
+      {
+        const unsigned int i = q >> 1, p = q & 1;
+        const double       d       = damage[q];
+        const bool         turned  = turned_apart[i];
+        const bool         elastic = below_elastic_limits[p][i] & (d == 0.0) & !turned;
+        const bool         soft    = !with_energy & (d > 0.0) & (d < 1.0) & !turned;
+        softened[n_softened] = int(q), n_softened += soft;
+        at_law[n_at_law] = int(q), n_at_law += !elastic & !soft;
+        if constexpr (rate_in_loop_1)
+          strength_factor[q] = elastic ? new_factor[p][i] : strength_factor[q];
+      }
+
+    // 1c. The damaged points: the law's softened branch, vectorised over their list
+    //     (SoftenedLaw); where the damage would grow, the law (2) runs instead. In a
+    //     cracked beam a fifth of the points are damaged, and the scalar law at each,
+    //     with its five divisions, was about 40 % of the pass (doc/performance.md).
+    if (n_softened > 0)
+      {
+        alignas(64) double z[2 * chunk];
+        for (unsigned int m = 0; m < n_softened; ++m)
+          z[m] = std::max(hordijk_z(damage[softened[m]], law.hordijk_tail), 0.0);
+        alignas(64) double s_normal[2 * chunk], s_shear[2 * chunk], s_residual[2 * chunk], s_secant[2 * chunk];
+        alignas(64) double s_grows[2 * chunk];
+        const detail::SoftenedLaw      softened_law(law);
+        const double *const __restrict open_pq  = &opening[0][0];
+        const double *const __restrict slide_pq = &sliding[0][0];
+#pragma omp simd
+        for (unsigned int m = 0; m < n_softened; ++m)
+          {
+            const int    q = softened[m], i = q >> 1, pq = (q & 1) * int(chunk) + i;
+            const double s_seen = shear_softening ? slide_pq[pq] : 0.0;
+            const auto   r = softened_law.evaluate(element_size[i], open_pq[pq], s_seen, damage[q], strength_factor[q],
+                                                   z[m], envelope_opening[q], residual_fraction[q], secant_fraction[q]);
+            s_normal[m] = r.normal, s_shear[m] = r.shear;
+            s_residual[m] = r.residual_fraction, s_secant[m] = r.secant_fraction;
+            s_grows[m] = r.grows;
+          }
+        for (unsigned int m = 0; m < n_softened; ++m)
+          {
+            const unsigned int q = softened[m], i = q >> 1, p = q & 1;
+            if (s_grows[m] != 0.0)
+              {
+                at_law[n_at_law++] = int(q); // (points are independent: any order)
+                continue;
+              }
+            normal[p][i] = s_normal[m];
+            if constexpr (shear_softening)
+              shear[p][i] = s_shear[m], secant_fraction[q] = s_secant[m];
+            else
+              shear[p][i] = law.tangential_penalty / element_size[i] * sliding[p][i];
+            residual_fraction[q] = s_residual[m];
+          }
+      }
+
     // 2. The full law where damage can grow, or has: the original per-point code.
-    //    (The damage is tested here, not in loop 1: its strided load in the array of
-    //    structs stops GCC from vectorising loop 1.)
+    //    2a. Joints turned apart or broken at both points (rare): their frame.
     for (unsigned int i = 0; i < n; ++i)
       {
+        if (!turned_apart[i] && !(damage[2 * i] >= 1.0 && damage[2 * i + 1] >= 1.0))
+          continue;
         // Broken at both points, the joint is only the faces' compression, and the
         // mid-line is no frame for it: a fragment that turns about the joint makes the
         // faces antiparallel, the mid-line vanishes and its normal flips (the 600 kg
@@ -288,57 +441,51 @@ namespace rc_fdem::joints
                 opening[p][i] = o, sliding[p][i] = s;
               }
           }
-        for (unsigned int p = 0; p < 2; ++p)
-        {
-          const unsigned int q = 2 * i + p;
-          if (below_elastic_limits[p][i] && damage[q] == 0.0)
+      }
+    //    2b. The listed points.
+    for (unsigned int m = 0; m < n_at_law; ++m)
+      {
+        const unsigned int q = at_law[m], i = q >> 1, p = q & 1;
+        const double        h     = element_size[i];
+        const double        o = opening[p][i], s = sliding[p][i];
+        ConcreteJointState  state{damage[q],           strength_factor[q],
+                                 envelope_opening[q],  residual_fraction[q],
+                                 secant_fraction[q],   tension_share[q]};
+        double              factor = 1.0;
+        if constexpr (strain_rate_effect)
+          if (state.damage == 0.0) // frozen by the law once softening starts
             {
-              // intact and elastic: loop 1's tractions are the law's, and so its factor
-              if constexpr (rate_in_loop_1)
-                strength_factor[q] = new_factor[p][i];
-              continue;
+              // strain rate = opening rate / h; closing counts as no rate
+              const double rate = (o - last_o[q]) * inv_dt / h;
+              factor = rate_limited_dynamic_factor(g.dif, rate, state.strength_factor,
+                                                   max_factor_change);
             }
-          const double        h     = element_size[i];
-          const double        o = opening[p][i], s = sliding[p][i];
-          ConcreteJointState  state{damage[q],           strength_factor[q],
-                                   envelope_opening[q],  residual_fraction[q],
-                                   secant_fraction[q],   tension_share[q]};
-          double              factor = 1.0;
-          if constexpr (strain_rate_effect)
-            if (state.damage == 0.0) // frozen by the law once softening starts
-              {
-                // strain rate = opening rate / h; closing counts as no rate
-                const double rate = (o - last_o[q]) * inv_dt / h;
-                factor = rate_limited_dynamic_factor(g.dif, rate, state.strength_factor,
-                                                     max_factor_change);
-              }
-          if constexpr (shear_softening)
-            {
-              const JointTraction t = evaluate_concrete_joint(law, h, o, s, factor, state);
-              normal[p][i] = t.normal, shear[p][i] = t.shear;
-            }
-          else
-            {
-              // sliding is elastic (penalty p_t / h) and does not damage the joint
-              const JointTraction t = evaluate_concrete_joint(law, h, o, 0.0, factor, state);
-              normal[p][i] = t.normal;
-              shear[p][i]  = is_broken(state) ? 0.0 : law.tangential_penalty / h * s;
-            }
-          if constexpr (with_energy)
-            {
-              double psi;
-              if constexpr (shear_softening)
-                psi = recoverable_energy_density(law, h, o, s, state);
-              else
-                psi = recoverable_energy_density(law, h, o, 0.0, state) +
-                      (is_broken(state) ? 0.0 : 0.5 * shear[p][i] * s);
-              result.recoverable += 0.5 * area[i] * psi;
-            }
-          damage[q] = state.damage, strength_factor[q] = state.strength_factor;
-          envelope_opening[q] = state.normal_envelope_opening;
-          residual_fraction[q] = state.normal_residual_fraction;
-          secant_fraction[q] = state.shear_secant_fraction, tension_share[q] = state.tension_share;
-        }
+        if constexpr (shear_softening)
+          {
+            const JointTraction t = evaluate_concrete_joint(law, h, o, s, factor, state);
+            normal[p][i] = t.normal, shear[p][i] = t.shear;
+          }
+        else
+          {
+            // sliding is elastic (penalty p_t / h) and does not damage the joint
+            const JointTraction t = evaluate_concrete_joint(law, h, o, 0.0, factor, state);
+            normal[p][i] = t.normal;
+            shear[p][i]  = is_broken(state) ? 0.0 : law.tangential_penalty / h * s;
+          }
+        if constexpr (with_energy)
+          {
+            double psi;
+            if constexpr (shear_softening)
+              psi = recoverable_energy_density(law, h, o, s, state);
+            else
+              psi = recoverable_energy_density(law, h, o, 0.0, state) +
+                    (is_broken(state) ? 0.0 : 0.5 * shear[p][i] * s);
+            result.recoverable += 0.5 * area[i] * psi;
+          }
+        damage[q] = state.damage, strength_factor[q] = state.strength_factor;
+        envelope_opening[q] = state.normal_envelope_opening;
+        residual_fraction[q] = state.normal_residual_fraction;
+        secant_fraction[q] = state.shear_secant_fraction, tension_share[q] = state.tension_share;
       }
 
     // 3. Forces into the slots: (sigma n + tau t) x area / 2 per point, shared by the ends.
