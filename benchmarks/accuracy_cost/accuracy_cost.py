@@ -15,8 +15,10 @@ Knobs:
             ratio 1 (critical damping of each triangle's highest mode)
   mesh_eta  the mesh knob with one viscosity, 5e5 Pa s, on every mesh (the scenes' damping up
             to session 12); reference 12.5 mm
+  mesh_eta_ref  the same with 1.72e5 Pa s, the mean ratio-1 viscosity of the shipped 25 mm
+            mesh (35 to 12.5 mm); reference 12.5 mm
 
-  accuracy_cost.py [--knobs mesh,dt,effects,damping,mesh_eta] [--jobs 1] [--end-time 0.009]
+  accuracy_cost.py [--knobs mesh,dt,effects,damping,mesh_eta,mesh_eta_ref] [--jobs 1] [--end-time 0.009]
                    [--rc-fdem build/rc_fdem] [--work DIR] [--doc doc/accuracy_cost.md]
   accuracy_cost.py --report-only ...    (reads the runs found, runs nothing)
 
@@ -75,6 +77,11 @@ KNOBS = {
         (f"ratio {r}", 0.025, {"Material concrete": {"Element damping ratio": r}}) for r in ("0.5", "2")] + [
         (f"eta = {eta} Pa s", 0.025, {"Material concrete": {"Element damping ratio": "0", "Viscous damping": eta}})
         for eta in ("1.25e5", "5e5", "2e6")],
+    # the mesh knob at the mean ratio-1 viscosity of the shipped 25 mm mesh (1.72e5 Pa s),
+    # fixed for every mesh: the ratio-1 damping of a stated reference size; reference 12.5 mm
+    "mesh_eta_ref": [(f"h = {1e3 * h:g} mm, eta = 1.72e5 Pa s", h,
+                      {"Material concrete": {"Element damping ratio": "0", "Viscous damping": "1.72e5"}})
+                     for h in (0.0125, 0.0175, 0.025, 0.035)],
     # the mesh knob at one viscosity for every mesh (5e5 Pa s); reference 12.5 mm
     "mesh_eta": [(f"h = {1e3 * h:g} mm, eta = 5e5 Pa s", h,
                   {"Material concrete": {"Element damping ratio": "0", "Viscous damping": "5e5"}})
@@ -196,7 +203,7 @@ def write_doc(doc, measured):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--knobs", default="mesh,dt,effects,damping,mesh_eta")
+    p.add_argument("--knobs", default="mesh,dt,effects,damping,mesh_eta,mesh_eta_ref")
     p.add_argument("--jobs", type=int, default=1)
     p.add_argument("--end-time", type=float, default=0.009)
     p.add_argument("--rc-fdem", default=os.path.join(ROOT, "build", "rc_fdem"))
