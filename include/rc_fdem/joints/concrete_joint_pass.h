@@ -137,27 +137,13 @@ namespace rc_fdem::joints
      */
     struct SoftenedLaw
     {
-      // the law's constants, copied once outside the loop (a constant read through the
-      // parameters inside it became a masked load, which stops GCC 12 from vectorising)
-      double normal_penalty, tangential_penalty, cohesion, friction_coefficient, tensile_strength;
-      double tensile_limit_per_size, inv_tensile_limit_per_size, inv_tangential_penalty;
-      double normal_softening_a, normal_softening_b, shear_softening_a, shear_softening_b;
-      double inv_reload_stiffness_ratio;
+      // a copy of the law's constants, made once outside the loop: read through a
+      // reference inside a branch, a constant became a masked load, which stops GCC 12
+      // from vectorising
+      ConcreteJointParameters p;
 
-      explicit SoftenedLaw(const ConcreteJointParameters &p)
-        : normal_penalty(p.normal_penalty)
-        , tangential_penalty(p.tangential_penalty)
-        , cohesion(p.cohesion)
-        , friction_coefficient(p.friction_coefficient)
-        , tensile_strength(p.tensile_strength)
-        , tensile_limit_per_size(p.tensile_limit_per_size)
-        , inv_tensile_limit_per_size(p.inv_tensile_limit_per_size)
-        , inv_tangential_penalty(p.inv_tangential_penalty)
-        , normal_softening_a(p.normal_softening_a)
-        , normal_softening_b(p.normal_softening_b)
-        , shear_softening_a(p.shear_softening_a)
-        , shear_softening_b(p.shear_softening_b)
-        , inv_reload_stiffness_ratio(p.inv_reload_stiffness_ratio)
+      explicit SoftenedLaw(const ConcreteJointParameters &parameters)
+        : p(parameters)
       {}
 
       struct Result
@@ -171,7 +157,6 @@ namespace rc_fdem::joints
                const double k, const double z, const double envelope_opening, const double residual_fraction,
                const double secant_fraction) const
       {
-        const SoftenedLaw &p = *this;
         // current_strength() with D > 0: the frozen factor k
         const double inv_h             = 1.0 / h;
         const double stiffness         = p.normal_penalty * inv_h;
