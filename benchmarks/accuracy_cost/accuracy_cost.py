@@ -10,15 +10,16 @@ Knobs:
   effects   each effect off on the 25 mm mesh (rate effect, aggregate interlock, contact
             friction, viscous damping, the bars' dowel action); reference: all on. For an
             effect the "change" is what the effect contributes, not an error.
-  damping   the viscous term on the 25 mm mesh: 'Element damping ratio' 0.5 / 2, or one
-            viscosity 1.25e5 / 5e5 / 2e6 Pa s for every triangle; reference: the shipped
-            ratio 1 (critical damping of each triangle's highest mode)
+  damping   the viscous term on the 25 mm mesh: one viscosity 0.86e5 / 3.44e5 / 5e5 Pa s for
+            every triangle, or 'Element damping ratio' 1 / 2 (each triangle's own viscosity,
+            critical damping of its highest mode at ratio 1); reference: the shipped
+            1.72e5 Pa s (the mean ratio-1 viscosity of the 25 mm mesh, since session 23)
+  mesh_ratio  the mesh knob with 'Element damping ratio = 1' on every mesh (the scenes'
+            damping from session 13 to 22: a viscosity that falls with h); reference 12.5 mm
   mesh_eta  the mesh knob with one viscosity, 5e5 Pa s, on every mesh (the scenes' damping up
             to session 12); reference 12.5 mm
-  mesh_eta_ref  the same with 1.72e5 Pa s, the mean ratio-1 viscosity of the shipped 25 mm
-            mesh (35 to 12.5 mm); reference 12.5 mm
 
-  accuracy_cost.py [--knobs mesh,dt,effects,damping,mesh_eta,mesh_eta_ref] [--jobs 1] [--end-time 0.009]
+  accuracy_cost.py [--knobs mesh,dt,effects,damping,mesh_ratio,mesh_eta] [--jobs 1] [--end-time 0.009]
                    [--rc-fdem build/rc_fdem] [--work DIR] [--doc doc/accuracy_cost.md]
   accuracy_cost.py --report-only ...    (reads the runs found, runs nothing)
 
@@ -67,24 +68,25 @@ KNOBS = {
                 ("no rate effect", 0.025, {"Material concrete": {"Strain rate effect": "false"}}),
                 ("no aggregate interlock", 0.025, {"Material concrete": {"Aggregate interlock": "false"}}),
                 ("no contact friction", 0.025, {"Contact": {"Friction coefficient": "0"}}),
-                ("no viscous damping", 0.025, {"Material concrete": {"Element damping ratio": "0"}}),
+                ("no viscous damping", 0.025, {"Material concrete": {"Viscous damping": "0"}}),
                 # a curvature length of 1 m makes the dowel stiffness 34.9 E_s I / L_c^3 negligible
                 ("no dowel action", 0.025, {f"Bar {b}": {"Curvature length": "1"} for b in ("bottom", "top")})],
-    # the viscous term: each triangle's viscosity from the damping ratio of its highest
-    # mode ('Element damping ratio', shipped 1), or one viscosity for all ('Viscous
-    # damping', the scenes' 5e5 Pa s up to session 12), on the 25 mm mesh
-    "damping": [("ratio 1", 0.025, {})] + [
-        (f"ratio {r}", 0.025, {"Material concrete": {"Element damping ratio": r}}) for r in ("0.5", "2")] + [
-        (f"eta = {eta} Pa s", 0.025, {"Material concrete": {"Element damping ratio": "0", "Viscous damping": eta}})
-        for eta in ("1.25e5", "5e5", "2e6")],
-    # the mesh knob at the mean ratio-1 viscosity of the shipped 25 mm mesh (1.72e5 Pa s),
-    # fixed for every mesh: the ratio-1 damping of a stated reference size; reference 12.5 mm
-    "mesh_eta_ref": [(f"h = {1e3 * h:g} mm, eta = 1.72e5 Pa s", h,
-                      {"Material concrete": {"Element damping ratio": "0", "Viscous damping": "1.72e5"}})
-                     for h in (0.0125, 0.0175, 0.025, 0.035)],
+    # the viscous term on the 25 mm mesh: one viscosity for every triangle ('Viscous
+    # damping', shipped 1.72e5 Pa s; the scenes' 5e5 Pa s up to session 12), or each
+    # triangle's own from the damping ratio of its highest mode ('Element damping ratio',
+    # the scenes' ratio 1 from session 13 to 22)
+    "damping": [("eta = 1.72e5 Pa s", 0.025, {})] + [
+        (f"eta = {eta} Pa s", 0.025, {"Material concrete": {"Viscous damping": eta}})
+        for eta in ("0.86e5", "3.44e5", "5e5")] + [
+        (f"ratio {r}", 0.025, {"Material concrete": {"Viscous damping": "0", "Element damping ratio": r}})
+        for r in ("1", "2")],
+    # the mesh knob with each triangle's viscosity from ratio 1 (falls with h); reference 12.5 mm
+    "mesh_ratio": [(f"h = {1e3 * h:g} mm, ratio 1", h,
+                    {"Material concrete": {"Viscous damping": "0", "Element damping ratio": "1"}})
+                   for h in (0.0125, 0.0175, 0.025, 0.035, 0.05)],
     # the mesh knob at one viscosity for every mesh (5e5 Pa s); reference 12.5 mm
     "mesh_eta": [(f"h = {1e3 * h:g} mm, eta = 5e5 Pa s", h,
-                  {"Material concrete": {"Element damping ratio": "0", "Viscous damping": "5e5"}})
+                  {"Material concrete": {"Viscous damping": "5e5"}})
                  for h in (0.0125, 0.0175, 0.025, 0.035, 0.05)],
 }
 
@@ -203,7 +205,7 @@ def write_doc(doc, measured):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--knobs", default="mesh,dt,effects,damping,mesh_eta,mesh_eta_ref")
+    p.add_argument("--knobs", default="mesh,dt,effects,damping,mesh_ratio,mesh_eta")
     p.add_argument("--jobs", type=int, default=1)
     p.add_argument("--end-time", type=float, default=0.009)
     p.add_argument("--rc-fdem", default=os.path.join(ROOT, "build", "rc_fdem"))

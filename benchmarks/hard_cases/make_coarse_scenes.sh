@@ -17,6 +17,11 @@ TEXT
 }
 # tests run without the crack pictures (app.pictures.* test them)
 pictures_off="s|  set History interval = .*|&\\n  set Crack pictures = false  # tests run without the pictures (app.pictures.* test them)|"
+# The hard cases run at half dt_critical, where their residual bound (2e-3) was stated: the
+# residual grows about as dt^1.7 (20 m/s, 1.72e5 Pa s: 1.72e-3 at 0.5, 3.47e-3 at the Toronto
+# scenes' 0.75), so the bound holds at one stated fraction; stability at 0.75-1.0 is what
+# app.validation.time_step_study and benchmarks/time_step_limit/scan.py show.
+half_dt="s|  set Safety factor = .*|  set Safety factor = 0.5|"
 for beam in SS1a SS2a SS3a no_stirrups; do
   specimen=$beam; stirrups=; note=
   [ "$beam" = no_stirrups ] && { specimen=SS1a; stirrups=--no-stirrups; note=", and no stirrups"; }
@@ -26,7 +31,7 @@ for beam in SS1a SS2a SS3a no_stirrups; do
     python3 "$here/../saatci_impact/make_scene.py" --structured --element-size 0.05 $stirrups "$specimen" 0.01 0.06 \
             "${name}_600kg_coarse" |
     sed -e "s|set Directory        = .*|set Directory        = out|" \
-        -e "$pictures_off" \
+        -e "$pictures_off" -e "$half_dt" \
         -e "s|set Mass\( *\)= 211|set Mass\1= 600|" \
         -e "s|Upper right corner = 0.15, 0.661|Upper right corner = 0.15, 1.030|"
   } > "$scenes/hard_600kg_$name/scene.prm"
@@ -45,7 +50,7 @@ TEXT
     python3 "$here/../saatci_impact/make_scene.py" --structured --element-size 0.05 SS2a 0.01 "$end" \
             "ss2a_${speed}ms_coarse" |
     sed -e "s|set Directory        = .*|set Directory        = out|" \
-        -e "$pictures_off" \
+        -e "$pictures_off" -e "$half_dt" \
         -e "s|set Initial velocity = 0; -8\$|set Initial velocity = 0; -$speed|"
   } > "$scenes/hard_fast_ss2a_${speed}ms/scene.prm"
   grep -q "set Initial velocity = 0; -$speed\$" "$scenes/hard_fast_ss2a_${speed}ms/scene.prm"

@@ -43,7 +43,7 @@ VARIANTS = {
     "member_crack_spacing": {f"Bar {b}": {"Crack spacing": "0.18"} for b in BARS},
     "no_rate": {"Material concrete": {"Strain rate effect": "false"}},
     "no_interlock": {"Material concrete": {"Aggregate interlock": "false"}},
-    "no_damping": {"Material concrete": {"Element damping ratio": "0"}},
+    "no_damping": {"Material concrete": {"Viscous damping": "0"}},
     "no_friction": {"Contact": {"Friction coefficient": "0"}},
     "no_stirrups": {"": {"Bars": "bottom, top"}},
     # a striker of a tenth of steel's stiffness (same mass): a lower, longer contact pulse

@@ -91,10 +91,12 @@ INPUTS = {
                         ("G_f x 1.3", _scaled_fracture_energy(1.3))],
     "aggregate size": [("aggregate 20 mm",
                         lambda base: {"Material concrete": {"Aggregate size": "0.02"}})],
-    "damping": [("damping ratio 0.5",
-                 lambda base: {"Material concrete": {"Element damping ratio": "0.5"}}),
-                ("damping ratio 2",
-                 lambda base: {"Material concrete": {"Element damping ratio": "2"}})],
+    # the shipped 1.72e5 Pa s halved and doubled (critical damping of the 25 mm mesh's
+    # mean triangle x 0.5 and x 2, doc/damping.md)
+    "damping": [("viscosity 0.86e5 Pa s",
+                 lambda base: {"Material concrete": {"Viscous damping": "0.86e5"}}),
+                ("viscosity 3.44e5 Pa s",
+                 lambda base: {"Material concrete": {"Viscous damping": "3.44e5"}})],
     "friction": [("friction 0.2", lambda base: {"Contact": {"Friction coefficient": "0.2"}}),
                  ("friction 0.5", lambda base: {"Contact": {"Friction coefficient": "0.5"}})],
     "supports": [("supports as built", "as-built")],

@@ -302,8 +302,9 @@ scene = f"""# Toronto drop-weight test {name} (Saatci & Vecchio 2009), first imp
 {stirrups_comment}# Modelling choices this file makes (not test data): the drop-weight is a 300 x 200 mm
 # steel block of the given mass, starting 1 mm above the plate; supports and
 # hold-downs are {supports_comment}; friction 0.3 at every contact;
-# E_c = 2 f_c / eps_0; G_f = 73 f_c^0.18 (fib MC 2010); c = 2 f_t; viscous damping critical
-# in each triangle's highest mode (it damps the mesh-scale ringing; doc/damping.md);
+# E_c = 2 f_c / eps_0; G_f = 73 f_c^0.18 (fib MC 2010); c = 2 f_t; viscous damping 1.72e5 Pa s
+# on every mesh (critical in the highest mode of the 25 mm mesh's mean triangle: it damps the
+# mesh-scale ringing; doc/damping.md);
 # eps_sh, eps_u of the steels assumed; crack spacing of the stirrups 0.18 m (fib MC 2010,
 # doc/theory/reinforcement.md 2.5), {chord_comment};
 # {interlock_comment}
@@ -339,7 +340,7 @@ subsection Material concrete
   set Density                 = 2400
   set Young's modulus         = {E_c_GPa:.1f}e9
   set Poisson's ratio         = 0.2
-  set Element damping ratio   = 1
+  set Viscous damping         = 1.72e5
   set Fracture                = true
   set Tensile strength        = {f_t_MPa:g}e6
   set Cohesion                = {c_MPa:g}e6

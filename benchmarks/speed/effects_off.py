@@ -43,7 +43,7 @@ VARIANTS = [
     ("as shipped", {}),
     ("no strain-rate effect", {"Material concrete": {"Strain rate effect": "false"}}),
     ("no aggregate interlock", {"Material concrete": {"Aggregate interlock": "false"}}),
-    ("no viscous damping", {"Material concrete": {"Element damping ratio": "0"}}),
+    ("no viscous damping", {"Material concrete": {"Viscous damping": "0"}}),
     ("no gravity", {"Model": {"Gravity": "false"}}),
     # the contact's friction only (saatci_common.prm); the concrete joints' Coulomb friction
     # (Material concrete, ss2a.prm) stays

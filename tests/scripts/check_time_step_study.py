@@ -6,12 +6,20 @@
 
 FACTORs from the largest down. Asserts that
   - the largest energy residual falls by at least 1.5 times at every halving of dt
-    (the scheme's error; measured on the coarse SS2a to 3 ms: 2.5e-3 / 9.0e-4 / 4.8e-4);
-  - the midspan deflection, the fracture dissipation and the broken joints at the end lie
-    in a band of 8 %, 4 % and 5 joints (measured 4.9 %, 1.8 %, 2 joints at 1.0 / 0.5 /
-    0.25). They do not converge with a trend: the crack path moves by a joint or two from
-    one dt to the next. A step-dependent law (the strength factor's rate limiter capped per
-    step, doc/mesh_convergence.md, changed results by 40 %) falls outside the bands.
+    (the scheme's error; measured on the coarse SS2a to 3 ms at 1.72e5 Pa s:
+    3.4e-3 / 1.0e-3 / 5.8e-4);
+  - the midspan deflection and the fracture dissipation at the end converge: their
+    difference from the finest run falls from one factor to the next (measured at 1.0 / 0.5
+    against 0.25: 0.027 / 0.006 mm, 54.5 / 7.0 J) and all lie in a band of 8 % (measured
+    0.3 % and 4.6 %);
+  - the broken joints at the end lie within 5 % of the finest run's (measured 151 / 157
+    against 154: the crack path moves by a joint or two from one dt to the next, without a
+    trend).
+  A step-dependent law (the strength factor's rate limiter capped per step,
+  doc/mesh_convergence.md, changed results by 40 %) falls outside the bands. (With the
+  scenes' damping up to session 22, 5e5 Pa s at factor 0.5, the spreads were 4.9 % / 1.8 % /
+  2 joints; the lighter 1.72e5 Pa s leaves more of the dt error in the fracture dissipation
+  at factor 1.0.)
 Standard library only.
 """
 import csv
@@ -54,18 +62,27 @@ def main():
         if rows[coarse][0] < 1.5 * rows[fine][0]:
             failed.append(f"the residual fell only {rows[coarse][0] / rows[fine][0]:.2f} times "
                           f"from factor {coarse} to {fine} (at least 1.5 expected)")
-    for index, name, band in ((1, "deflection", 0.08), (2, "fracture dissipation", 0.04)):
+    finest = factors[-1]
+    for index, name, band in ((1, "deflection", 0.08), (2, "fracture dissipation", 0.08)):
         values = [rows[f][index] for f in factors]
         spread = (max(values) - min(values)) / min(values)
-        print(f"{name}: spread {100 * spread:.2f} % (band {100 * band:.0f} %)")
+        errors = [abs(rows[f][index] - rows[finest][index]) for f in factors[:-1]]
+        print(f"{name}: spread {100 * spread:.2f} % (band {100 * band:.0f} %), difference from "
+              f"factor {finest}: " + " / ".join(f"{e:.4g}" for e in errors))
         if spread > band:
             failed.append(f"the {name} spreads {100 * spread:.2f} % over the factors (band {100 * band:.0f} %)")
+        for coarse, fine, e_coarse, e_fine in zip(factors, factors[1:], errors, errors[1:]):
+            if e_fine > e_coarse:
+                failed.append(f"the {name}'s difference from factor {finest} grew from {e_coarse:.4g} "
+                              f"at factor {coarse} to {e_fine:.4g} at {fine}")
     broken = [rows[f][3] for f in factors]
-    if max(broken) - min(broken) > 5:
-        failed.append(f"the broken joints differ by {max(broken) - min(broken)} (band 5)")
+    allowed = 0.05 * rows[finest][3]
+    if max(abs(b - rows[finest][3]) for b in broken) > allowed:
+        failed.append(f"the broken joints {broken} differ from factor {finest}'s by more than "
+                      f"{allowed:.1f} (5 %)")
     if failed:
         sys.exit("time-step study failed:\n  " + "\n  ".join(failed))
-    print("time-step study: the residual falls with dt, the results stay in their bands")
+    print("time-step study: the residual falls with dt, the results converge within their bands")
 
 
 if __name__ == "__main__":

@@ -9,8 +9,9 @@ using namespace rc_fdem;
 TEST(Stability, Impact20MetresPerSecondFragmentsTheBeamUnderThePlate)
 {
   const auto f = test_support::run_fast_impact(20);
-  // measured: residual 1.40e-3, fastest node 32.7 m/s, 422 broken joints, 115 pieces within
-  // 0.3 m of midspan, the weight at -1.43 m/s after 15 ms (cpu 127 s on 2 threads)
+  // measured (session 23, 1.72e5 Pa s): residual 1.73e-3, fastest node 35.9 m/s, 470 broken
+  // joints, 110 pieces within 0.3 m of midspan, the weight at -0.47 m/s after 15 ms
+  // (5e5 Pa s: 1.40e-3, 32.7 m/s, 422, 115, -1.43 m/s)
   // speed bound: 3 x the impact speed (a free face struck elastically moves at most 2 v)
   test_support::expect_sound(f.run, 2e-3, 3.0 * 20.0);
   EXPECT_GE(f.broken, 300u);

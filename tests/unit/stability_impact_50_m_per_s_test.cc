@@ -9,8 +9,9 @@ using namespace rc_fdem;
 TEST(Stability, Impact50MetresPerSecondFragmentsTheBeamUnderThePlate)
 {
   const auto f = test_support::run_fast_impact(50);
-  // measured: residual 6.9e-4, fastest node 90 m/s, 570 broken joints, 200 pieces within 0.3 m
-  // of midspan; after 10 ms the weight still at -24 m/s, its lowest node at y = 0.189 m (cpu 107 s)
+  // measured (session 23, 1.72e5 Pa s): residual 1.40e-3, fastest node 90.9 m/s, 625 broken
+  // joints, 198 pieces within 0.3 m of midspan; after 10 ms the weight still at -23 m/s, its
+  // lowest node at y = 0.193 m (5e5 Pa s: 6.9e-4, 90 m/s, 570, 200, -24 m/s, 0.189 m)
   test_support::expect_sound(f.run, 2e-3, 3.0 * 50.0);
   EXPECT_GE(f.broken, 400u);
   EXPECT_GE(f.pieces_under_plate, 100u);
