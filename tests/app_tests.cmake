@@ -485,6 +485,9 @@ endif()
 # impact to 9 ms on the 35 and 25 mm unstructured meshes; the peak midspan deflection must
 # agree within 5 %. Measured: 15.79 / 16.31 mm (3.2 %); with the paper's crack spacing h / 2
 # it was 19.71 / 18.11 mm (8.8 %), with the strength factor capped per step 26.0 / 18.1 mm.
+# The two scenes keep the viscosity 5e5 Pa s they were measured with; the shipped 1.72e5 Pa s
+# damps the 35 mm mesh scale at 0.7 of critical only, and its convergence from 25 mm down is
+# the accuracy-cost study's (doc/mesh_convergence.md, session 23).
 if(EXISTS /usr/bin/python3)
   add_test(NAME app.convergence.ss2a_peak_deflection
            COMMAND /usr/bin/python3 ${RC_APP_SCRIPTS}/check_mesh_convergence.py $<TARGET_FILE:rc_fdem>

@@ -14,8 +14,9 @@ Varied (low / high; base in brackets), and why the range:
   fracture energy   G_f x 0.7 / x 1.3 (the scatter of the fib MC 2010 estimate) [73 f_c^0.18];
                     G_II = 10 G_f follows
   aggregate size    20 mm [10 mm]: not reported; 10-20 mm is the usual range
-  damping           'Element damping ratio' 0.5 / 2 [1]: the range over which doc/damping.md
-                    found the mesh-scale ringing damped
+  damping           viscosity 0.86e5 / 3.44e5 Pa s [1.72e5, critical in the 25 mm mesh's mean
+                    triangle's highest mode]: half and twice, the range over which
+                    doc/damping.md found the mesh-scale ringing damped
   friction          contact friction 0.2 / 0.5 [0.3]: steel on concrete and concrete on
                     concrete
   supports          as built (pin, roller, hold-downs on rollers) [fixed steel blocks]: the

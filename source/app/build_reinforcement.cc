@@ -216,9 +216,10 @@ namespace rc_fdem::app
                 J.bond_law.push_back(bond_law(material));
                 J.bar.push_back(line);
                 J.position.push_back(c.t * embedded.length);
-                J.zone_reach.push_back(bar.pull_out_in_zones ? 0.25 * crack_spacing : 0.0);
+                const bool in_zones = bar.pull_out != BarLineInput::PullOutZone::crossing;
+                J.zone_reach.push_back(in_zones ? 0.25 * crack_spacing : 0.0);
                 J.bar_copy.push_back(physical_bar);
-                J.zone_tapered.push_back(bar.pull_out_tapered);
+                J.zone_tapered.push_back(bar.pull_out == BarLineInput::PullOutZone::tapered);
                 if (bar.probe)
                   {
                     const double d = std::hypot(c.point.x - bar.probe_x, c.point.y - bar.probe_y);

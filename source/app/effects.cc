@@ -292,9 +292,11 @@ namespace rc_fdem::app
                       b.copies > 1 ? format(", %u copies", b.copies).c_str() : "",
                       b.crack_spacing > 0.0 ? format("%g m", b.crack_spacing).c_str() :
                                               "h / 2 per joint, the paper's: mesh-dependent",
-                      b.pull_out_tapered  ? "open crossings pull out as one crack, weighted down to 0 at l_cr" :
-                      b.pull_out_in_zones ? "open crossings within l_cr / 2 pull out as one crack" :
-                                            "every open crossing pulls out as a crack",
+                      b.pull_out == BarLineInput::PullOutZone::tapered ?
+                        "open crossings pull out as one crack, weighted down to 0 at l_cr" :
+                      b.pull_out == BarLineInput::PullOutZone::crack_spacing ?
+                        "open crossings within l_cr / 2 pull out as one crack" :
+                        "every open crossing pulls out as a crack",
                       &b == &scene.reinforcement.bars.back() ? "" : ",");
       out += "; steels";
       for (const auto &s : scene.reinforcement.steels)

@@ -83,7 +83,10 @@ namespace rc_fdem::app
                     "paper; that ties the bar's response at a crack to the mesh "
                     "(doc/mesh_convergence.md).",
                     Patterns::Double(0.0));
-      add_parameter(prm, "Pull-out zone", b.pull_out_text,
+      add_selection(prm, "Pull-out zone", b.pull_out,
+                    {{"crossing", BarLineInput::PullOutZone::crossing},
+                     {"crack spacing", BarLineInput::PullOutZone::crack_spacing},
+                     {"tapered crack spacing", BarLineInput::PullOutZone::tapered}},
                     "What pulls out of the concrete as one crack (doc/theory/reinforcement.md "
                     "5.9). 'crossing': every crossing of the bar with an open joint is a crack "
                     "of its own, as in the paper; the openings of neighbouring crossings then "
@@ -92,8 +95,7 @@ namespace rc_fdem::app
                     "of each other ('Crack spacing') pull out as one crack of their summed "
                     "opening. 'tapered crack spacing': the same zone, with each neighbour's "
                     "weight falling linearly with its distance, to zero at l_cr, so that "
-                    "a crossing near the zone's edge enters it gradually.",
-                    Patterns::Selection("crossing|crack spacing|tapered crack spacing"));
+                    "a crossing near the zone's edge enters it gradually.");
       add_parameter(prm, "Curvature yield weight", b.curvature_yield_weight,
                     "Weight of the yield reduction by the dowel's bending [-]; 0: none.",
                     Patterns::Double(0.0, 1.0));
@@ -213,11 +215,11 @@ namespace rc_fdem::app
         if (b.curvature_length == 0.0 && b.foundation_coefficient <= 0.0)
           throw InputError(file, section + "/Foundation coefficient",
                            "must be positive when 'Curvature length' is 0");
-        b.pull_out_tapered  = b.pull_out_text == "tapered crack spacing";
-        b.pull_out_in_zones = b.pull_out_text == "crack spacing" || b.pull_out_tapered;
-        if (b.pull_out_in_zones && b.crack_spacing <= 0.0)
+        if (b.pull_out != BarLineInput::PullOutZone::crossing && b.crack_spacing <= 0.0)
           throw InputError(file, section + "/Pull-out zone",
-                           "'" + b.pull_out_text + "' needs a positive 'Crack spacing' (with 0, l_cr is "
+                           std::string(b.pull_out == BarLineInput::PullOutZone::tapered ?
+                                         "'tapered crack spacing'" : "'crack spacing'") +
+                           " needs a positive 'Crack spacing' (with 0, l_cr is "
                            "half the element size at each crossing and the zone would be a "
                            "property of the mesh)");
         if (!b.probe_text.empty())

@@ -90,12 +90,6 @@ namespace rc_fdem::rebar
           J.window_member.push_back(j), J.window_weight.push_back(1.0);
         J.window_begin.push_back(J.window_member.size());
       }
-    // the weights are symmetric, so a crossing's weight in the windows that hold it is the
-    // sum over its own window
-    J.weight_in_windows.assign(J.n, 0.0);
-    for (unsigned int j = 0; j < J.n; ++j)
-      for (unsigned int i = J.window_begin[j]; i < J.window_begin[j + 1]; ++i)
-        J.weight_in_windows[j] += J.window_weight[i];
   }
 
   double
@@ -382,8 +376,13 @@ namespace rc_fdem::rebar
         const double E_s = steel_laws[J.steel_law[j]].elastic_modulus();
         // d N / d w of the open joint at zero slip: A E_s (1/2) K_fc / (2 D alpha); in a
         // bond window of m crossings the coupled stiffness is at most m times that on
-        // each crossing's own opening (Cauchy-Schwarz on the summed opening)
-        const double slip_tangent = J.weight_in_windows[j] * J.area[j] * E_s * bond.strength_factor_kfc() /
+        // each crossing's own opening (Cauchy-Schwarz on the summed opening). The weights
+        // are symmetric, so a crossing's weight in the windows that hold it is the sum
+        // over its own window.
+        double weight_in_windows = 0.0;
+        for (unsigned int i = J.window_begin[j]; i < J.window_begin[j + 1]; ++i)
+          weight_in_windows += J.window_weight[i];
+        const double slip_tangent = weight_in_windows * J.area[j] * E_s * bond.strength_factor_kfc() /
                                     (4.0 * bond.bar_diameter() * J.adjacent_factor[j]);
         // along the bar: the bonded penalty or the open joint's slip tangent; across it: the
         // bonded penalty or the dowels

@@ -415,7 +415,10 @@ TEST(RebarPass, ATaperedZoneWeighsItsNeighboursByTheirDistance)
   EXPECT_NEAR(p.window_weight(b, c), k_bc, 1e-12);
   EXPECT_EQ(p.window_weight(a, c), 0.0); // 0.12 m apart
   // the time step's bound: the weights of a's window, 1 + 2 (8/9 + 7/9 + ... + 1/9) = 9
-  EXPECT_NEAR(p.bar_joints.weight_in_windows[a], 9.0, 1e-12);
+  double weight_in_windows = 0.0;
+  for (unsigned int k = 0; k < p.bar_joints.n; ++k)
+    weight_in_windows += p.window_weight(a, k);
+  EXPECT_NEAR(weight_in_windows, 9.0, 1e-12);
 
   // a, b and c open by w each: W_j = sum_k K_jk w_k, m_j = sum_k K_jk, and each crossing
   // carries N_k = sum_j K_jk F_j(W_j) / m_j

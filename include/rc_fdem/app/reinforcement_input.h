@@ -38,6 +38,14 @@ namespace rc_fdem::app
    */
   struct BarLineInput
   {
+    /** What pulls out of the concrete as one crack (the 'Pull-out zone' entry). */
+    enum class PullOutZone
+    {
+      crossing,      // every open crossing is a crack of its own (the paper)
+      crack_spacing, // the open crossings within l_cr / 2 pull out as one crack
+      tapered        // the same zone, the neighbours' weights falling to zero at l_cr
+    };
+
     std::string  name;
     std::string  steel_name; // the 'Steel' entry, resolved into `steel`
     unsigned int steel = 0;
@@ -51,9 +59,7 @@ namespace rc_fdem::app
     double       foundation_coefficient = 0.8;    // c1 of the foundation modulus
     double       curvature_yield_weight = 1.0;    // weight of the yield reduction by curvature
     double       crack_spacing          = 0.0;    // l_cr of eqs. 12-13, m; 0: h / 2 per joint (paper)
-    std::string  pull_out_text = "crossing";       // the 'Pull-out zone' entry
-    bool         pull_out_in_zones = false;        // crossings within l_cr / 2 pull out as one crack
-    bool         pull_out_tapered  = false;        // ... with weights tapering to zero at l_cr
+    PullOutZone  pull_out = PullOutZone::crossing; // the 'Pull-out zone' entry
     std::string  probe_text;                      // the 'Strain probe' entry: empty, or 'x, y'
     bool         probe = false;                   // strain probe near (probe_x, probe_y)
     double       probe_x = 0.0, probe_y = 0.0;

@@ -90,10 +90,9 @@ namespace rc_fdem::rebar
 
     // Fixed, from the bond-zone data: the crossings each crossing may pull out with
     // (itself included), as lists window_member[window_begin[j] .. window_begin[j + 1]),
-    // with their weights window_weight (1, or the taper's), and per crossing the sum of
-    // the weights it has in the windows that hold it (the time step's bound).
+    // with their weights window_weight (1, or the taper's).
     std::vector<unsigned int> window_begin, window_member;
-    std::vector<double>       window_weight, weight_in_windows;
+    std::vector<double>       window_weight;
   };
 
   /** A history column: bar strain of one element and of one bar joint near a point. */
