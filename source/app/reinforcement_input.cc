@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace rc_fdem::app
 {
@@ -16,6 +17,21 @@ namespace rc_fdem::app
     namespace Patterns = dealii::Patterns;
 
     const Patterns::List name_list(Patterns::Anything(), 0, Patterns::List::max_int_value, ",");
+
+    // the 'Pull-out zone' entry's names, for the entry and for its error messages
+    const std::vector<std::pair<std::string, BarLineInput::PullOutZone>> pull_out_zones = {
+      {"crossing", BarLineInput::PullOutZone::crossing},
+      {"crack spacing", BarLineInput::PullOutZone::crack_spacing},
+      {"tapered crack spacing", BarLineInput::PullOutZone::tapered}};
+
+    std::string
+    name_of(const BarLineInput::PullOutZone zone)
+    {
+      for (const auto &[name, value] : pull_out_zones)
+        if (value == zone)
+          return name;
+      return "";
+    }
 
     void
     declare_steel(ParameterHandler &prm, SteelInput &s)
@@ -83,10 +99,7 @@ namespace rc_fdem::app
                     "paper; that ties the bar's response at a crack to the mesh "
                     "(doc/mesh_convergence.md).",
                     Patterns::Double(0.0));
-      add_selection(prm, "Pull-out zone", b.pull_out,
-                    {{"crossing", BarLineInput::PullOutZone::crossing},
-                     {"crack spacing", BarLineInput::PullOutZone::crack_spacing},
-                     {"tapered crack spacing", BarLineInput::PullOutZone::tapered}},
+      add_selection(prm, "Pull-out zone", b.pull_out, pull_out_zones,
                     "What pulls out of the concrete as one crack (doc/theory/reinforcement.md "
                     "5.9). 'crossing': every crossing of the bar with an open joint is a crack "
                     "of its own, as in the paper; the openings of neighbouring crossings then "
@@ -217,9 +230,7 @@ namespace rc_fdem::app
                            "must be positive when 'Curvature length' is 0");
         if (b.pull_out != BarLineInput::PullOutZone::crossing && b.crack_spacing <= 0.0)
           throw InputError(file, section + "/Pull-out zone",
-                           std::string(b.pull_out == BarLineInput::PullOutZone::tapered ?
-                                         "'tapered crack spacing'" : "'crack spacing'") +
-                           " needs a positive 'Crack spacing' (with 0, l_cr is "
+                           "'" + name_of(b.pull_out) + "' needs a positive 'Crack spacing' (with 0, l_cr is "
                            "half the element size at each crossing and the zone would be a "
                            "property of the mesh)");
         if (!b.probe_text.empty())
