@@ -426,11 +426,12 @@ rc_app_test(restart.sequence_other_impacts "restart;sequence" check_restart.cmak
             -DSCENE=${RC_TWO_IMPACTS} -DMODE=corrupt -DCASE=other_sequence
             -DTAMPER=$<TARGET_FILE:checkpoint_tamper>)
 # The same with kinetic settling (the shipped Toronto scenes' form since session 23): stopped
-# in the middle of its first settling stage, where the peak detection's last kinetic energy
-# is part of the state, and in its second impact.
+# in the free rebound of its first impact (the settling waits for its end), in the middle of
+# its first settling stage, where the peak detection's last energy is part of the state, and
+# in its second impact.
 rc_app_test(restart.sequence_stop_kinetic "restart;sequence" check_restart.cmake
             -DSCENE=${RC_APP_SCENES}/impact_sequence/kinetic_settling.prm
-            -DMODE=stop "-DTHREADS=1|2" "-DSTOP_AFTER=settling:1|impact:2")
+            -DMODE=stop "-DTHREADS=1|2" "-DSTOP_AFTER=rebound:1|settling:1|impact:2")
 set_tests_properties(app.restart.sequence_stop app.restart.sequence_sigterm
                      app.restart.sequence_impact_checkpoint app.restart.sequence_stop_kinetic
                      PROPERTIES PROCESSORS 2)

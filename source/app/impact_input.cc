@@ -62,9 +62,17 @@ namespace rc_fdem::app
                     "How the beam is brought to rest once the drop-weight is lifted away. "
                     "viscous: the mass-proportional 'Settling damping'. kinetic: kinetic "
                     "damping (dynamic relaxation without a coefficient): the motion is "
-                    "free, and at each peak of the model's kinetic energy every free "
+                    "free, and at each peak of the kinetic energy of the free nodes' centre "
+                    "of mass (the beam's slow motion, not the ringing of loose pieces) every free "
                     "node's velocity is set to zero; its work is the ledger term "
                     "'settling'. Leave 'Settling damping' at 0 with it.");
+      add_selection(prm, "Settling start", s.settling_start,
+                    {{"lift", SettlingStart::lift}, {"rebound", SettlingStart::rebound}},
+                    "When the settling starts. lift: as the drop-weight is lifted away. "
+                    "rebound: once the beam's first rebound after the lift has ended (the "
+                    "vertical momentum of the free nodes, upward, turns downward): the beam "
+                    "rebounds freely, as a lightly damped beam does, and closes the cracks "
+                    "the impact opened, before the settling takes its motion.");
     }
   } // namespace
 

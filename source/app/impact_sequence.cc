@@ -18,7 +18,7 @@ namespace rc_fdem::app
 
     // A list of stage records in a checkpoint: their numbers as one array each of
     // reals and counts (a fixed number per stage), the end reasons one per line.
-    constexpr unsigned int reals_per_stage = 14, counts_per_stage = 4;
+    constexpr unsigned int reals_per_stage = 15, counts_per_stage = 4;
 
     void
     write_stages(checkpoint::CheckpointWriter &file, const std::string &prefix,
@@ -34,7 +34,7 @@ namespace rc_fdem::app
                                      r.residual_midspan_displacement, r.peak_impact_force,
                                      r.peak_support_reaction, r.energy_residual, r.settling_energy,
                                      r.wall_time, r.peak_impact_force_load_cell,
-                                     r.peak_support_reaction_load_cell});
+                                     r.peak_support_reaction_load_cell, r.settling_started_at});
           counts.insert(counts.end(), {r.start_step, r.end_step, r.broken_joints, r.yielded_bars});
           reasons += r.end_reason + '\n';
         }
@@ -63,7 +63,7 @@ namespace rc_fdem::app
           r.residual_midspan_displacement = a[6], r.peak_impact_force = a[7];
           r.peak_support_reaction = a[8], r.energy_residual = a[9], r.settling_energy = a[10];
           r.wall_time = a[11], r.peak_impact_force_load_cell = a[12];
-          r.peak_support_reaction_load_cell = a[13];
+          r.peak_support_reaction_load_cell = a[13], r.settling_started_at = a[14];
           const unsigned long *c = &counts[counts_per_stage * k];
           r.start_step = c[0], r.end_step = c[1];
           r.broken_joints = static_cast<unsigned int>(c[2]), r.yielded_bars = static_cast<unsigned int>(c[3]);
@@ -240,10 +240,13 @@ namespace rc_fdem::app
     open.weight_lifted_at = solver.time();
     lifted_in             = stage + 1;
     phase                 = Phase::settling;
-    if (const ImpactStageInput &in = input.stages[stage]; in.settling_method == SettlingMethod::kinetic)
-      settling.switch_on_kinetic();
+    const ImpactStageInput &in            = input.stages[stage];
+    const bool              after_rebound = in.settling_start == SettlingStart::rebound;
+    if (in.settling_method == SettlingMethod::kinetic)
+      settling.switch_on_kinetic(after_rebound);
     else
-      settling.switch_on_viscous(in.settling_damping);
+      settling.switch_on_viscous(in.settling_damping, after_rebound);
+    open.settling_started_at = after_rebound ? -1.0 : solver.time();
   }
 
   void
@@ -313,6 +316,7 @@ namespace rc_fdem::app
   {
     just_ended     = false;
     lifted_in      = 0;
+    started_in     = 0;
     last_wall_time = wall_time;
     if (done)
       return true;
@@ -358,7 +362,12 @@ namespace rc_fdem::app
 
     const ImpactStageInput &in = input.stages[stage];
     if (phase == Phase::settling)
-      settling.reset_at_kinetic_peak(model.state, dt); // kinetic damping; nothing for the viscous form
+      {
+        const bool waited = settling.waiting_for_rebound();
+        settling.after_step(model.state, dt); // the rebound's end; the kinetic form's resets
+        if (waited && !settling.waiting_for_rebound())
+          open.settling_started_at = t, started_in = stage + 1;
+      }
     if (phase == Phase::impact)
       {
         struck = struck || impact_force > 0.0;
@@ -522,6 +531,18 @@ namespace rc_fdem::app
                   1e-3 * r.peak_impact_force_load_cell, 1e-3 * r.peak_support_reaction,
                   1e-3 * r.peak_support_reaction_load_cell, r.broken_joints, r.yielded_bars,
                   r.energy_residual, r.settling_energy);
-    return buffer;
+    std::string line = buffer;
+    if (r.weight_lifted_at >= 0.0 && r.settling_started_at != r.weight_lifted_at)
+      {
+        // 'Settling start = rebound': when the beam's first rebound ended (or that it did not)
+        if (r.settling_started_at < 0.0)
+          line += " (none: the beam's rebound did not end)";
+        else
+          {
+            std::snprintf(buffer, sizeof buffer, " from t = %.4g s, after the rebound", r.settling_started_at);
+            line += buffer;
+          }
+      }
+    return line;
   }
 } // namespace rc_fdem::app

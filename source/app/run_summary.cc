@@ -74,6 +74,7 @@ namespace rc_fdem::app
                         "      \"end_step\": %lu,\n"
                         "      \"end_reason\": \"%s\",\n"
                         "      \"weight_lifted_at_s\": %.9e,\n"
+                        "      \"settling_started_at_s\": %.9e,\n"
                         "      \"peak_midspan_displacement_mm\": %.9e,\n"
                         "      \"time_of_peak_ms\": %.9e,\n"
                         "      \"residual_midspan_displacement_mm\": %.9e,\n"
@@ -89,7 +90,7 @@ namespace rc_fdem::app
                         "      \"wall_time_s\": %.4f\n"
                         "    }",
                         k == 0 ? "" : ",", k + 1, r.drop_mass, r.start_time, r.end_time, r.start_step,
-                        r.end_step, r.end_reason.c_str(), r.weight_lifted_at,
+                        r.end_step, r.end_reason.c_str(), r.weight_lifted_at, r.settling_started_at,
                         1e3 * r.peak_midspan_displacement, 1e3 * r.time_of_peak,
                         1e3 * r.residual_midspan_displacement, 1e-3 * r.peak_impact_force,
                         1e-3 * r.peak_support_reaction, ImpactSequence::load_cell_interval,

@@ -364,6 +364,9 @@ namespace rc_fdem::app
                 if (const unsigned int k = sequence->weight_lifted_in(); k > 0)
                   run.log.print("  impact " + std::to_string(k) + ": weight lifted away at t = " +
                                 seconds_text(solver.time()) + ", step " + std::to_string(solver.n_steps()));
+                if (const unsigned int k = sequence->settling_started_in(); k > 0)
+                  run.log.print("  impact " + std::to_string(k) + ": the beam's rebound ended; settling from t = " +
+                                seconds_text(solver.time()) + ", step " + std::to_string(solver.n_steps()));
                 if (sequence->stage_ended())
                   {
                     run.log.print(sequence->report(sequence->results().back(), sequence->results().size() - 1));

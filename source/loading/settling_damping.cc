@@ -25,42 +25,79 @@ namespace rc_fdem::loading
     return energy;
   }
 
-  void
-  SettlingDamping::switch_on_viscous(const double a)
+  FreeMomentum
+  free_momentum(const NodalState &state)
   {
-    alpha = a, kinetic = false;
+    const unsigned int  n    = state.n_nodes();
+    const double *const mass = state.mass.data(), *const vx = state.vx.data(), *const vy = state.vy.data();
+    const double *const free_x = state.inverse_mass_x.data(), *const free_y = state.inverse_mass_y.data();
+    double              px = 0.0, py = 0.0, mx = 0.0, my = 0.0;
+#pragma omp simd reduction(+ : px, py, mx, my)
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const double in_x = free_x[i] > 0.0 ? mass[i] : 0.0, in_y = free_y[i] > 0.0 ? mass[i] : 0.0;
+        px += in_x * vx[i], mx += in_x;
+        py += in_y * vy[i], my += in_y;
+      }
+    return {px, py, mx, my};
   }
 
   void
-  SettlingDamping::switch_on_kinetic()
+  SettlingDamping::switch_on_viscous(const double a, const bool after_rebound)
   {
-    alpha = 0.0, kinetic = true, last_kinetic_energy = 0.0;
+    kinetic = false, waiting_alpha = a, alpha = 0.0;
+    waiting = after_rebound ? Waiting::for_rise : Waiting::no;
+    if (!after_rebound)
+      start_acting();
+  }
+
+  void
+  SettlingDamping::switch_on_kinetic(const bool after_rebound)
+  {
+    kinetic = true, waiting_alpha = 0.0, alpha = 0.0;
+    waiting = after_rebound ? Waiting::for_rise : Waiting::no;
+    if (!after_rebound)
+      start_acting();
+  }
+
+  void
+  SettlingDamping::start_acting()
+  {
+    waiting = Waiting::no, alpha = waiting_alpha, last_peak_value = 0.0;
   }
 
   void
   SettlingDamping::switch_off()
   {
-    alpha = 0.0, kinetic = false;
+    alpha = waiting_alpha = 0.0, kinetic = false, waiting = Waiting::no;
   }
 
   bool
-  SettlingDamping::reset_at_kinetic_peak(NodalState &state, const double dt)
+  SettlingDamping::after_step(NodalState &state, const double dt)
   {
+    if (waiting != Waiting::no)
+      {
+        const double py = free_momentum(state).py;
+        if (waiting == Waiting::for_rise && py > 0.0)
+          waiting = Waiting::for_descent;
+        else if (waiting == Waiting::for_descent && py <= 0.0)
+          start_acting(); // the top of the rebound: the next step is the form's first
+        return false;
+      }
     if (!kinetic)
       return false;
-    // the kinetic energy of v(n + 1/2) on the free directions (inverse mass 0: fixed,
-    // prescribed or lifted away), summed in node order
-    const unsigned int n         = state.n_nodes();
-    const double       energy    = kinetic_energy(state, true);
-    const bool past_peak = energy < last_kinetic_energy;
-    last_kinetic_energy  = past_peak ? 0.0 : energy;
+    const double value     = free_momentum(state).centre_of_mass_energy();
+    const bool   past_peak = value < last_peak_value;
+    last_peak_value        = past_peak ? 0.0 : value;
     if (!past_peak)
       return false;
     // at rest where v(n + 1/2) is taken, half a drift back: x(n + 1) - v dt / 2. Left at
     // x(n + 1), a reset can pump energy into a mode near its turning point (the leapfrog's
     // invariant ends as the potential at x(n + 1)); from the midpoint it always falls,
     // by (1 - (omega dt / 2)^2) of the mode's kinetic energy.
-    const double half_dt = 0.5 * dt;
+    removed += kinetic_energy(state, true); // of every free node, not only the centre's
+    const unsigned int n       = state.n_nodes();
+    const double       half_dt = 0.5 * dt;
     for (unsigned int i = 0; i < n; ++i)
       {
         if (state.inverse_mass_x[i] > 0.0)
@@ -68,7 +105,6 @@ namespace rc_fdem::loading
         if (state.inverse_mass_y[i] > 0.0)
           state.y[i] -= half_dt * state.vy[i], state.vy[i] = 0.0;
       }
-    removed += energy;
     return true;
   }
 
@@ -77,8 +113,10 @@ namespace rc_fdem::loading
   {
     checkpoint::Scope out(file, prefix);
     out.write("alpha", alpha);
+    out.write("waiting_alpha", waiting_alpha);
     out.write("kinetic", static_cast<unsigned int>(kinetic));
-    out.write("last_kinetic_energy", last_kinetic_energy);
+    out.write("waiting", static_cast<unsigned int>(waiting));
+    out.write("last_peak_value", last_peak_value);
     out.write("removed", removed);
   }
 
@@ -86,9 +124,14 @@ namespace rc_fdem::loading
   SettlingDamping::load(const checkpoint::CheckpointReader &file, const std::string &prefix)
   {
     const checkpoint::Scope in(file, prefix);
-    alpha   = in.read_value<double>("alpha");
-    kinetic             = in.read_value<unsigned int>("kinetic") != 0;
-    last_kinetic_energy = in.read_value<double>("last_kinetic_energy");
-    removed             = in.read_value<double>("removed");
+    alpha           = in.read_value<double>("alpha");
+    waiting_alpha   = in.read_value<double>("waiting_alpha");
+    kinetic         = in.read_value<unsigned int>("kinetic") != 0;
+    const auto wait = in.read_value<unsigned int>("waiting");
+    if (wait > static_cast<unsigned int>(Waiting::for_descent))
+      throw checkpoint::CheckpointError("its settling state is damaged (waiting " + std::to_string(wait) + ")");
+    waiting         = static_cast<Waiting>(wait);
+    last_peak_value = in.read_value<double>("last_peak_value");
+    removed         = in.read_value<double>("removed");
   }
 } // namespace rc_fdem::loading

@@ -8,10 +8,11 @@
 #               and restarted with --restart out.failed/checkpoint.h5 to the end:
 #               history.csv, breaks.csv, every VTU and PVD file and summary.json (but its
 #               wall time and thread count) must be byte-identical to the reference's.
-#               A stop 'impact:K' or 'settling:K' (impact sequences) is the middle of
-#               impact K's impact phase (its start to the weight's lift) or settling phase
-#               (the lift to its end) in the reference run; the stopped run must have
-#               stopped inside that phase.
+#               A stop 'impact:K', 'rebound:K' or 'settling:K' (impact sequences) is the
+#               middle of impact K's impact phase (its start to the weight's lift), its
+#               free rebound ('Settling start = rebound': the lift to the settling's start)
+#               or its settling phase (the lift to its end) in the reference run; the
+#               stopped run must have stopped inside that phase.
 # MODE sigterm  the same, stopped by SIGTERM once the log matches -DWAIT_REGEX (default:
 #               the first progress line).
 # MODE impact_checkpoint (impact sequences): the reference run must leave
@@ -140,8 +141,8 @@ function(rc_stop_step spec out)
     set(${out}_first "" PARENT_SCOPE)
     return()
   endif()
-  if(NOT spec MATCHES "^(impact|settling):([0-9]+)$")
-    message(FATAL_ERROR "STOP_AFTER: '${spec}' is no step count, impact:K or settling:K")
+  if(NOT spec MATCHES "^(impact|rebound|settling):([0-9]+)$")
+    message(FATAL_ERROR "STOP_AFTER: '${spec}' is no step count, impact:K, rebound:K or settling:K")
   endif()
   set(phase ${CMAKE_MATCH_1})
   set(k ${CMAKE_MATCH_2})
@@ -157,6 +158,12 @@ function(rc_stop_step spec out)
   if(phase STREQUAL "impact")
     set(first ${start})
     set(last ${lift})
+  elseif(phase STREQUAL "rebound")
+    if(NOT log MATCHES "impact ${k}: the beam's rebound ended; settling from t = [^,]*, step ([0-9]+)")
+      message(FATAL_ERROR "the reference's log does not say when impact ${k}'s rebound ended:\n${log}")
+    endif()
+    set(first ${lift})
+    set(last ${CMAKE_MATCH_1})
   else()
     set(first ${lift})
     set(last ${end})
@@ -196,7 +203,7 @@ if(MODE STREQUAL "stop")
         endif()
         message(STATUS "stopped at step ${stopped}, inside ${stop}")
         # the summary lists the stages so far, the one it stopped in last
-        string(REGEX MATCH "^(impact|settling):([0-9]+)" k_match "${stop}")
+        string(REGEX MATCH "^(impact|rebound|settling):([0-9]+)" k_match "${stop}")
         set(k ${CMAKE_MATCH_2})
         rc_expect_match("summary.json of the stopped run" "${summary}"
                         "\"stage\": ${k},[^}]*\"end_reason\": \"interrupted\"[^}]*}\n  []]")
@@ -292,7 +299,7 @@ elseif(MODE STREQUAL "corrupt")
     set(problem "an HDF5 file, but not an rc_fdem checkpoint")
   elseif(CASE STREQUAL "format_version")
     execute_process(COMMAND "${TAMPER}" set-u32 "${bad}" header/format_version 99 RESULT_VARIABLE t)
-    set(problem "checkpoint format version 99; this program reads version 4")
+    set(problem "checkpoint format version 99; this program reads version 5")
   elseif(CASE STREQUAL "other_mesh")
     execute_process(COMMAND "${TAMPER}" set-u64 "${bad}" header/mesh_hash 12345 RESULT_VARIABLE t)
     set(problem "a checkpoint of another mesh \\([0-9]+ nodes, [0-9]+ triangles, [0-9]+ joints; this scene's mesh has")

@@ -10,7 +10,7 @@ cmake_minimum_required(VERSION 3.13) # NEW policies, e.g. no @VAR@ expansion (CM
 set(RC_SUMMARY_KEYS triangles joints steps end_time_s dt_s dt_critical_s dt_over_dt_critical)
 # and, in scenes with impacts, those of each stage (all but its wall time)
 set(RC_STAGE_KEYS stage drop_mass_kg start_time_s end_time_s start_step end_step end_reason
-    weight_lifted_at_s peak_midspan_displacement_mm time_of_peak_ms
+    weight_lifted_at_s settling_started_at_s peak_midspan_displacement_mm time_of_peak_ms
     residual_midspan_displacement_mm peak_impact_force_kN peak_support_reaction_kN
     load_cell_interval_s peak_impact_force_load_cell_kN peak_support_reaction_load_cell_kN broken_joints
     yielded_bars energy_residual settling_energy_J)

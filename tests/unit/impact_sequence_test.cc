@@ -133,7 +133,8 @@ TEST(ImpactSequence, EachStageStartsFromThePreviousState)
 }
 
 // Dynamic relaxation must not change where the beam comes to rest: the heavy impact on
-// the undamaged beam with the scene's viscous settling damping and with kinetic damping,
+// the undamaged beam with the scene's viscous settling damping and with kinetic damping
+// (from the lift, and after the beam's first rebound),
 // against the same impact left to ring down for 50 ms by the concrete's own viscous
 // damping, whose mean deflection over its last 20 ms (about five periods of the first
 // mode) is where it oscillates about. Kinetic damping needs no coefficient and must come
@@ -146,6 +147,8 @@ TEST(ImpactSequence, SettlingGivesTheResidualDeflectionOfALongFreeRun)
   app::Scene kinetic = settled;
   kinetic.impacts.stages[0].settling_damping = 0.0;
   kinetic.impacts.stages[0].settling_method  = app::SettlingMethod::kinetic;
+  app::Scene rebound = kinetic;
+  rebound.impacts.stages[0].settling_start = app::SettlingStart::rebound;
   app::Scene free_run = settled;
   free_run.impacts.stages[0].settling_damping = 0.0;
   free_run.impacts.stages[0].rest_time = free_run.impacts.stages[0].rest_kinetic_energy =
@@ -153,6 +156,7 @@ TEST(ImpactSequence, SettlingGivesTheResidualDeflectionOfALongFreeRun)
   free_run.impacts.stages[0].maximum_duration = 0.05;
   const auto a = run(settled, "settled").stages.at(0);
   const auto k = run(kinetic, "kinetic");
+  const auto r = run(rebound, "rebound").stages.at(0);
   const auto b = run(free_run, "free_run").stages.at(0);
   EXPECT_EQ(a.end_reason, "at rest");
   EXPECT_EQ(k.stages.at(0).end_reason, "at rest");
@@ -173,7 +177,8 @@ TEST(ImpactSequence, SettlingGivesTheResidualDeflectionOfALongFreeRun)
             << " mm at " << 1e3 * a.end_time << " ms (peak " << 1e3 * a.peak_midspan_displacement
             << " mm, settling " << a.settling_energy << " J), kinetic damping "
             << 1e3 * c.residual_midspan_displacement << " mm at " << 1e3 * c.end_time << " ms (settling "
-            << c.settling_energy << " J), free run " << 1e3 * free_mean << " mm (mean of its last 20 ms), "
+            << c.settling_energy << " J), kinetic after the rebound " << 1e3 * r.residual_midspan_displacement
+            << " mm at " << 1e3 * r.end_time << " ms (settling " << r.settling_energy << " J), free run " << 1e3 * free_mean << " mm (mean of its last 20 ms), "
             << 1e3 * b.residual_midspan_displacement << " mm at " << 1e3 * b.end_time << " ms\n";
   EXPECT_GT(a.residual_midspan_displacement, 0.02 * a.peak_midspan_displacement);
   EXPECT_NEAR(a.residual_midspan_displacement, free_mean, 0.1 * free_mean + 1e-5);
@@ -184,6 +189,16 @@ TEST(ImpactSequence, SettlingGivesTheResidualDeflectionOfALongFreeRun)
   EXPECT_LT(c.end_time, a.end_time);
   EXPECT_GT(c.settling_energy, 0.0);
   EXPECT_LT(k.max_relative_residual, 6e-3); // the resets are booked as work: the ledger closes
+  // after the free rebound: the same impact, a settling that starts later and takes less
+  // (the rebound's energy went into the cracks and the concrete). It stops the beam on its
+  // way back down, at the equilibrium of the descending branch, which the open cracks'
+  // friction and interlock hold above the free run's level (0.82 of it; doc/impact_sequences.md)
+  EXPECT_EQ(r.end_reason, "at rest");
+  EXPECT_EQ(r.peak_midspan_displacement, c.peak_midspan_displacement);
+  EXPECT_LT(r.residual_midspan_displacement, free_mean);
+  EXPECT_GT(r.residual_midspan_displacement, 0.75 * free_mean);
+  EXPECT_GT(r.settling_energy, 0.0);
+  EXPECT_LT(r.settling_energy, c.settling_energy);
 }
 
 // The sequence adds nothing that depends on the thread count (the contact pass of this

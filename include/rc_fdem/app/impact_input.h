@@ -14,6 +14,13 @@ namespace rc_fdem::app
     kinetic  // kinetic damping: the velocities taken to zero at each kinetic-energy peak
   };
 
+  /** When the settling starts. */
+  enum class SettlingStart
+  {
+    lift,   // as the drop-weight is lifted away
+    rebound // at the top of the beam's first rebound after the lift
+  };
+
   /**
    * One impact of a sequence ('subsection Impact <k>'): the drop-weight, its speed and
    * starting gap, and how the stage ends (doc/impact_sequences.md).
@@ -30,6 +37,7 @@ namespace rc_fdem::app
     double rest_time             = 0.0; // s the two must hold
     SettlingMethod settling_method = SettlingMethod::viscous;
     double settling_damping      = 0.0; // 1/s, mass-proportional (viscous), once the weight is lifted away
+    SettlingStart settling_start = SettlingStart::lift;
 
     bool
     ends_at_rest() const

@@ -25,6 +25,7 @@ namespace rc_fdem::app
     unsigned long start_step = 0, end_step = 0;
     std::string  end_reason;                 // "at rest", "maximum duration", "end time", "failed"
     double       weight_lifted_at = -1.0;    // s of the run; < 0: not lifted
+    double       settling_started_at = -1.0; // s of the run (the lift, or the top of the rebound); < 0: not started
     double       peak_midspan_displacement = 0.0; // m, downward positive
     double       time_of_peak = 0.0;         // s after the stage's start
     double       residual_midspan_displacement = 0.0; // m, downward positive, at the end
@@ -97,6 +98,13 @@ namespace rc_fdem::app
     weight_lifted_in() const
     {
       return lifted_in;
+    }
+
+    /** The impact (from 1) whose settling the last after_step() started after the beam's rebound; 0: none. */
+    unsigned int
+    settling_started_in() const
+    {
+      return started_in;
     }
 
     /** Records the open stage as ending now (the run stopped: end time or failure). */
@@ -186,6 +194,7 @@ namespace rc_fdem::app
 
     unsigned int stage = 0; // index of the running stage
     unsigned int lifted_in = 0; // see weight_lifted_in()
+    unsigned int started_in = 0; // see settling_started_in()
     Phase        phase = Phase::impact;
     bool         struck = false, just_ended = false, done = false;
     double       rest_since = -1.0;

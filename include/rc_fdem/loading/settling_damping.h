@@ -15,6 +15,23 @@ namespace rc_fdem::loading
   double
   kinetic_energy(const NodalState &state, bool free_directions_only);
 
+  /** Momentum of the free directions and their masses (inverse mass > 0), summed in node order. */
+  struct FreeMomentum
+  {
+    double px = 0.0, py = 0.0; // kg m/s
+    double mx = 0.0, my = 0.0; // kg
+
+    /** Kinetic energy of the centre of mass's motion, J. */
+    double
+    centre_of_mass_energy() const
+    {
+      return (mx > 0.0 ? 0.5 * px * px / mx : 0.0) + (my > 0.0 ? 0.5 * py * py / my : 0.0);
+    }
+  };
+
+  FreeMomentum
+  free_momentum(const NodalState &state);
+
   /**
    * Dynamic relaxation of the beam to its residual state between impacts, switched on
    * and off by an impact sequence, in one of two forms:
@@ -25,12 +42,21 @@ namespace rc_fdem::loading
    *    A pass of its own over every node, on the thread of the force passes, cost that
    *    thread a read of every velocity the other cores had written (doc/performance.md).
    *  - kinetic: kinetic damping (Cundall; Barnes): the motion is free, and at each peak
-   *    of the model's kinetic energy (the first step after which it has fallen) every
-   *    free node's velocity is set to zero (reset_at_kinetic_peak(), called by the
-   *    sequence after each step; the kinetic energy taken is booked at once). At a peak
-   *    of the slowest mode all of its energy is kinetic, so one reset removes it; no
+   *    of the kinetic energy of the free nodes' centre of mass (the first step after
+   *    which it has fallen) every free node's velocity is set to zero (after_step(),
+   *    called by the sequence after each step; the kinetic energy taken is booked at
+   *    once). The centre of mass moves with the beam's slow modes (a mode's share in the
+   *    momentum, its participation, falls with its order), not with the ringing of loose
+   *    pieces, whose peaks of the total kinetic energy came every few steps and held the
+   *    slow mode back like a heavy damping (doc/impact_sequences.md). At a peak of the
+   *    slowest mode all of its energy is kinetic, so one reset removes it; no
    *    coefficient is needed, and a beam whose cracks have made it soft is not held
    *    back by a damping chosen for the uncracked one.
+   * Either form may wait for the beam's first rebound (`after_rebound`): it starts once
+   * the free nodes' vertical momentum, upward at the lift, has turned downward (the top
+   * of the rebound). The rebound is the beam's own motion, which closes the cracks the
+   * impact opened; a settling from the lift stops it at its first kinetic peak, as no
+   * lightly damped beam would.
    * The work of either form is the ledger's own term 'settling' (the sequence books
    * it), so that the residual stays honest.
    */
@@ -39,10 +65,10 @@ namespace rc_fdem::loading
   public:
     /** Viscous settling, alpha [1/s]; 0: off. */
     void
-    switch_on_viscous(double alpha);
+    switch_on_viscous(double alpha, bool after_rebound);
     /** Kinetic damping (the kinetic-energy peak detection starts afresh). */
     void
-    switch_on_kinetic();
+    switch_on_kinetic(bool after_rebound);
     void
     switch_off();
 
@@ -61,12 +87,20 @@ namespace rc_fdem::loading
     }
 
     /**
-     * Kinetic form, after a step (the velocities are v(n + 1/2)): if the kinetic energy
-     * of the free directions has fallen since the last call, sets their velocities to
-     * zero and books that energy as removed; true if it did. Does nothing otherwise.
+     * After a step (the velocities are v(n + 1/2)): while waiting for the rebound, starts
+     * the form once it has ended. Kinetic form: if the centre-of-mass kinetic energy has
+     * fallen since the last call, sets the free velocities to zero and books their
+     * kinetic energy as removed; true if it did.
      */
     bool
-    reset_at_kinetic_peak(NodalState &state, double dt);
+    after_step(NodalState &state, double dt);
+
+    /** Waiting for the end of the rebound (switched on, not yet acting). */
+    bool
+    waiting_for_rebound() const
+    {
+      return waiting != Waiting::no;
+    }
 
     void
     save(checkpoint::CheckpointWriter &file, const std::string &prefix) const override;
@@ -81,9 +115,21 @@ namespace rc_fdem::loading
     }
 
   private:
-    double alpha               = 0.0;
-    bool   kinetic             = false;
-    double last_kinetic_energy = 0.0; // J, of the free nodes at the last call
-    double removed             = 0.0;
+    enum class Waiting : unsigned int
+    {
+      no,         // acting (or off)
+      for_rise,   // the beam does not yet move up
+      for_descent // it moves up: the rebound ends when it turns down
+    };
+
+    void
+    start_acting();
+
+    double  alpha           = 0.0; // 1/s, acting
+    double  waiting_alpha   = 0.0; // 1/s, once the rebound has ended
+    bool    kinetic         = false;
+    Waiting waiting         = Waiting::no;
+    double  last_peak_value = 0.0; // J, the centre-of-mass energy at the last call
+    double  removed         = 0.0;
   };
 } // namespace rc_fdem::loading
