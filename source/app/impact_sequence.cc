@@ -79,6 +79,7 @@ namespace rc_fdem::app
     , model(model)
     , dt(dt)
     , input(scene.impacts)
+    , probe_motion(std::max(1L, std::lround(slow_motion_window / dt)), dt)
   {
     const auto &body_of = model.mesh.triangle_body;
     const unsigned int n_tri = model.mesh.n_triangles;
@@ -103,6 +104,7 @@ namespace rc_fdem::app
     impulse_ring.assign(window_steps * (1 + support_bodies.size()), 0.0);
     place_weight(0, true);
     start_stage(nullptr, 0.0);
+    probe_motion.restart(midspan_displacement());
   }
 
   void
@@ -324,8 +326,10 @@ namespace rc_fdem::app
     settling.book_viscous_work(solver.mass_damping_work());
     const double t = solver.time();
     // samples of this step: the forces were those of x(n), the probe is at x(n + 1)
-    if (const double down = -midspan_displacement(); down > open.peak_midspan_displacement)
-      open.peak_midspan_displacement = down, open.time_of_peak = t - open.start_time;
+    const double midspan = midspan_displacement();
+    probe_motion.push(midspan);
+    if (-midspan > open.peak_midspan_displacement)
+      open.peak_midspan_displacement = -midspan, open.time_of_peak = t - open.start_time;
     double impact_force = 0.0;
     if (model.contact)
       {
@@ -363,8 +367,9 @@ namespace rc_fdem::app
     const ImpactStageInput &in = input.stages[stage];
     if (phase == Phase::settling)
       {
+        // the rebound's end; the kinetic form's resets
         const bool waited = settling.waiting_for_rebound();
-        settling.after_step(model.state, dt); // the rebound's end; the kinetic form's resets
+        settling.after_step(model.state, dt, probe_motion.velocity());
         if (waited && !settling.waiting_for_rebound())
           open.settling_started_at = t, started_in = stage + 1;
       }
@@ -462,6 +467,7 @@ namespace rc_fdem::app
     out.write("impulse_ring", impulse_ring);
     out.write("ring_position", ring_position);
     settling.save(file, prefix + "/settling");
+    probe_motion.save(file, prefix + "/probe_motion");
   }
 
   void
@@ -515,6 +521,7 @@ namespace rc_fdem::app
       throw CheckpointError("its impact-sequence state is damaged (load-cell window position " +
                             std::to_string(ring_position) + " of " + std::to_string(window_steps) + ")");
     settling.load(file, prefix + "/settling");
+    probe_motion.load(file, prefix + "/probe_motion");
   }
 
   std::string

@@ -1,6 +1,8 @@
 #include <rc_fdem/checkpoint/checkpoint_file.h>
 #include <rc_fdem/loading/settling_damping.h>
 
+#include <limits>
+
 namespace rc_fdem::loading
 {
   double
@@ -63,7 +65,7 @@ namespace rc_fdem::loading
   void
   SettlingDamping::start_acting()
   {
-    waiting = Waiting::no, alpha = waiting_alpha, last_peak_value = 0.0;
+    waiting = Waiting::no, alpha = waiting_alpha, last_peak_value = 0.0, must_rise = false;
   }
 
   void
@@ -73,29 +75,34 @@ namespace rc_fdem::loading
   }
 
   bool
-  SettlingDamping::after_step(NodalState &state, const double dt)
+  SettlingDamping::after_step(NodalState &state, const double dt, const double slow_velocity)
   {
     if (waiting != Waiting::no)
       {
-        const double py = free_momentum(state).py;
-        if (waiting == Waiting::for_rise && py > 0.0)
+        if (waiting == Waiting::for_rise && slow_velocity > 0.0)
           waiting = Waiting::for_descent;
-        else if (waiting == Waiting::for_descent && py <= 0.0)
-          start_acting(); // the top of the rebound: the next step is the form's first
+        else if (waiting == Waiting::for_descent && slow_velocity <= 0.0)
+          {
+            // the top of the rebound, as the window sees it: the beam may still be slowing
+            // into it, so the kinetic form's first peak must follow a rise
+            start_acting();
+            last_peak_value = std::numeric_limits<double>::infinity(), must_rise = true;
+          }
         return false;
       }
     if (!kinetic)
       return false;
-    const double value     = free_momentum(state).centre_of_mass_energy();
-    const bool   past_peak = value < last_peak_value;
-    last_peak_value        = past_peak ? 0.0 : value;
+    const double value = free_momentum(state).centre_of_mass_energy();
+    must_rise          = must_rise && value <= last_peak_value;
+    const bool past_peak = !must_rise && value < last_peak_value;
+    last_peak_value      = past_peak ? 0.0 : value;
     if (!past_peak)
       return false;
     // at rest where v(n + 1/2) is taken, half a drift back: x(n + 1) - v dt / 2. Left at
     // x(n + 1), a reset can pump energy into a mode near its turning point (the leapfrog's
     // invariant ends as the potential at x(n + 1)); from the midpoint it always falls,
     // by (1 - (omega dt / 2)^2) of the mode's kinetic energy.
-    removed += kinetic_energy(state, true); // of every free node, not only the centre's
+    removed += kinetic_energy(state, true);
     const unsigned int n       = state.n_nodes();
     const double       half_dt = 0.5 * dt;
     for (unsigned int i = 0; i < n; ++i)
@@ -117,6 +124,7 @@ namespace rc_fdem::loading
     out.write("kinetic", static_cast<unsigned int>(kinetic));
     out.write("waiting", static_cast<unsigned int>(waiting));
     out.write("last_peak_value", last_peak_value);
+    out.write("must_rise", static_cast<unsigned int>(must_rise));
     out.write("removed", removed);
   }
 
@@ -132,6 +140,7 @@ namespace rc_fdem::loading
       throw checkpoint::CheckpointError("its settling state is damaged (waiting " + std::to_string(wait) + ")");
     waiting         = static_cast<Waiting>(wait);
     last_peak_value = in.read_value<double>("last_peak_value");
+    must_rise       = in.read_value<unsigned int>("must_rise") != 0;
     removed         = in.read_value<double>("removed");
   }
 } // namespace rc_fdem::loading

@@ -191,12 +191,14 @@ TEST(ImpactSequence, SettlingGivesTheResidualDeflectionOfALongFreeRun)
   EXPECT_LT(k.max_relative_residual, 6e-3); // the resets are booked as work: the ledger closes
   // after the free rebound: the same impact, a settling that starts later and takes less
   // (the rebound's energy went into the cracks and the concrete). It stops the beam on its
-  // way back down, at the equilibrium of the descending branch, which the open cracks'
-  // friction and interlock hold above the free run's level (0.82 of it; doc/impact_sequences.md)
+  // way back down from the rebound's top, at the equilibrium of the descending branch,
+  // which the open cracks' friction and interlock hold above the level the free run rings
+  // about (0.85 of it; the settling from the lift stops it on the way up, at 1.03 of it;
+  // doc/impact_sequences.md, session 24)
   EXPECT_EQ(r.end_reason, "at rest");
   EXPECT_EQ(r.peak_midspan_displacement, c.peak_midspan_displacement);
   EXPECT_LT(r.residual_midspan_displacement, free_mean);
-  EXPECT_GT(r.residual_midspan_displacement, 0.75 * free_mean);
+  EXPECT_GT(r.residual_midspan_displacement, 0.8 * free_mean);
   EXPECT_GT(r.settling_energy, 0.0);
   EXPECT_LT(r.settling_energy, c.settling_energy);
 }

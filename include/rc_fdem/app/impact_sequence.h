@@ -5,6 +5,7 @@
 #include <rc_fdem/checkpoint/stateful.h>
 #include <rc_fdem/energy/energy_ledger.h>
 #include <rc_fdem/loading/settling_damping.h>
+#include <rc_fdem/loading/windowed_velocity.h>
 
 #include <memory>
 #include <string>
@@ -156,6 +157,14 @@ namespace rc_fdem::app
      */
     static constexpr double load_cell_interval = 1.0 / 2400.0;
 
+    /**
+     * The window over which the midspan probe's velocity is the beam's slow motion, s,
+     * whose turn from up to down ends the rebound ('Settling start = rebound'): the
+     * Toronto beams' slow modes (7-150 Hz) pass, the ringing of the plate, the supports
+     * and loose pieces (kHz) is averaged out; the top is found half a window late.
+     */
+    static constexpr double slow_motion_window = 1e-3;
+
   private:
     enum class Phase
     {
@@ -186,6 +195,7 @@ namespace rc_fdem::app
     double                      dt;
     const ImpactSequenceInput  &input;
     loading::SettlingDamping    settling;
+    loading::WindowedVelocity   probe_motion; // the midspan probe over slow_motion_window
 
     std::vector<unsigned int> weight_nodes, plate_nodes, support_bodies;
     std::vector<double>       weight_base_mass; // per weight node, as built

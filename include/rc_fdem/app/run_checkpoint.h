@@ -44,8 +44,8 @@ namespace rc_fdem::app
    *  the sequence's stages with their load-cell peaks and its impulse window; session 16.
    *  4: the settling without its last forces, which the triangle pass now books in the
    *  step that applies them; session 17.
-   *  5: the settling's start (waiting for the rebound) and its centre-of-mass peak
-   *  value; session 24). */
+   *  5: the settling's start (waiting for the rebound), its centre-of-mass peak, and
+   *  the window of the midspan probe's motion; session 24). */
   inline constexpr unsigned int checkpoint_format_version = 5;
   inline constexpr const char  *checkpoint_file_name      = "checkpoint.h5";
 

@@ -45,18 +45,22 @@ namespace rc_fdem::loading
    *    of the kinetic energy of the free nodes' centre of mass (the first step after
    *    which it has fallen) every free node's velocity is set to zero (after_step(),
    *    called by the sequence after each step; the kinetic energy taken is booked at
-   *    once). The centre of mass moves with the beam's slow modes (a mode's share in the
-   *    momentum, its participation, falls with its order), not with the ringing of loose
-   *    pieces, whose peaks of the total kinetic energy came every few steps and held the
-   *    slow mode back like a heavy damping (doc/impact_sequences.md). At a peak of the
-   *    slowest mode all of its energy is kinetic, so one reset removes it; no
-   *    coefficient is needed, and a beam whose cracks have made it soft is not held
-   *    back by a damping chosen for the uncracked one.
+   *    once). The momentum changes by the external forces only (supports, gravity): the
+   *    beam's slow modes carry it (a mode's share, its participation, falls with its
+   *    order), the ringing of loose pieces and of the mesh does not, whose peaks of the
+   *    total kinetic energy, used until session 23, came every few steps on a damaged beam
+   *    and held the slow mode back like a heavy damping (doc/impact_sequences.md, session
+   *    24). At a peak of the slowest mode all of its energy is kinetic, so one reset
+   *    removes it; no coefficient is needed, and a beam whose cracks have made it soft is
+   *    not held back by a damping chosen for the uncracked one. Flying debris carries
+   *    momentum too; each reset takes it.
    * Either form may wait for the beam's first rebound (`after_rebound`): it starts once
-   * the free nodes' vertical momentum, upward at the lift, has turned downward (the top
-   * of the rebound). The rebound is the beam's own motion, which closes the cracks the
-   * impact opened; a settling from the lift stops it at its first kinetic peak, as no
-   * lightly damped beam would.
+   * the beam's slow motion (the sequence gives the midspan probe's velocity over a
+   * millisecond's window: debris does not move the probe, the ringing of the mesh is
+   * averaged out), upward after the lift, has turned downward (the top of the rebound).
+   * The rebound is the beam's own motion, which closes the cracks the impact opened; a
+   * settling from the lift stops it at its first kinetic peak, as no lightly damped beam
+   * would.
    * The work of either form is the ledger's own term 'settling' (the sequence books
    * it), so that the residual stays honest.
    */
@@ -87,13 +91,14 @@ namespace rc_fdem::loading
     }
 
     /**
-     * After a step (the velocities are v(n + 1/2)): while waiting for the rebound, starts
-     * the form once it has ended. Kinetic form: if the centre-of-mass kinetic energy has
-     * fallen since the last call, sets the free velocities to zero and books their
-     * kinetic energy as removed; true if it did.
+     * After a step (the velocities are v(n + 1/2)) of `dt`, with the beam's slow motion,
+     * m/s upward (a probe's windowed velocity): while waiting for the rebound, starts the
+     * form once that motion has turned from up to down. Kinetic form: if the centre-of-mass
+     * kinetic energy has fallen since the last call, sets the free velocities to zero and
+     * books their kinetic energy as removed; true if it did.
      */
     bool
-    after_step(NodalState &state, double dt);
+    after_step(NodalState &state, double dt, double slow_velocity);
 
     /** Waiting for the end of the rebound (switched on, not yet acting). */
     bool
@@ -129,7 +134,8 @@ namespace rc_fdem::loading
     double  waiting_alpha   = 0.0; // 1/s, once the rebound has ended
     bool    kinetic         = false;
     Waiting waiting         = Waiting::no;
-    double  last_peak_value = 0.0; // J, the centre-of-mass energy at the last call
+    double  last_peak_value = 0.0;   // J, the centre-of-mass energy at the last call
+    bool    must_rise       = false; // after the rebound: no peak before the energy has risen
     double  removed         = 0.0;
   };
 } // namespace rc_fdem::loading
