@@ -131,11 +131,13 @@ COMMON_HEADER = """# What the Toronto a-series scenes (parameters/ss1a.prm, ss2a
 # 8.0 m/s on the beam the earlier impacts left. Each stage ends once the beam is at rest
 # (kinetic energy below 1 J and midspan speed below 5 mm/s for 2 ms, after the rebounded
 # weight was lifted away) or after 60 ms (211 kg) or 100 ms (600 kg: the weight stays about
-# 40 ms on the plate). The beam is brought to rest by kinetic damping (every velocity set to
-# zero at each peak of the kinetic energy): it has no coefficient, so the soft beam of the
+# 40 ms on the plate). The beam first rebounds freely (as a lightly damped beam does; the
+# rebound closes the cracks the impact opened), and from the top of that rebound it is
+# brought to rest by kinetic damping (every velocity set to zero at each peak of the kinetic
+# energy of the centre of mass): it has no coefficient, so the soft beam of the
 # later impacts (a 7 Hz mode) is not overdamped by a rate chosen for the uncracked one, as
 # the viscous 200 1/s of sessions 9-22 was (its third stage crept back at 0.3 m/s for 60 ms
-# and ended by its maximum duration; doc/impact_sequences.md, session 23). A damaged beam
+# and ended by its maximum duration; doc/impact_sequences.md, sessions 23 and 24). A damaged beam
 # creeps at 1-4 mm/s once settled, so the speed limit is 5 mm/s rather than 1 mm/s. The 600 kg weight keeps the 300 x 200 mm block and its mesh
 # (denser; a taller block would need another mesh). Included by the specimen files; written
 # by benchmarks/saatci_impact/make_scene.py --shipped. doc/impact_sequences.md.
@@ -161,6 +163,7 @@ IMPACT_SECTION = """subsection Impact {k}
   set Rest midspan velocity = 0.005
   set Rest time             = 0.002
   set Settling method       = kinetic
+  set Settling start        = rebound
 end"""
 
 if args.shipped:
