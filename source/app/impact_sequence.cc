@@ -1,4 +1,5 @@
 #include <rc_fdem/app/impact_sequence.h>
+#include <rc_fdem/loading/placement.h>
 #include <rc_fdem/checkpoint/checkpoint_file.h>
 #include <rc_fdem/contact/contact_pass.h>
 #include <rc_fdem/time/explicit_solver.h>
@@ -205,12 +206,25 @@ namespace rc_fdem::app
     double plate_top = -std::numeric_limits<double>::infinity();
     for (const unsigned int i : plate_nodes)
       plate_top = std::max(plate_top, s.y[i]);
-    double bottom = std::numeric_limits<double>::infinity();
+    loading::PlacementBox box{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                              std::numeric_limits<double>::infinity(), 0.0};
+    double                top = -std::numeric_limits<double>::infinity();
     for (const unsigned int i : weight_nodes)
-      bottom = std::min(bottom, model.mesh.reference_y[i]);
-    // the weight's reference shape, its bottom `gap` above the plate, at rest relative
-    // to itself, moving down; the same shape with the density scaled to the mass
-    const double lift  = plate_top + in.gap - bottom;
+      {
+        box.x_min  = std::min(box.x_min, model.mesh.reference_x[i]);
+        box.x_max  = std::max(box.x_max, model.mesh.reference_x[i]);
+        box.bottom = std::min(box.bottom, model.mesh.reference_y[i]);
+        top        = std::max(top, model.mesh.reference_y[i]);
+      }
+    const double bottom = box.bottom;
+    box.height          = top - bottom;
+    // the weight's reference shape, its bottom `gap` above the plate (or above the
+    // fragments an earlier impact left in its place), at rest relative to itself, moving
+    // down; the same shape with the density scaled to the mass
+    box.bottom          = plate_top + in.gap;
+    const double placed = initial ? box.bottom : loading::clear_bottom(s, weight_nodes, box, in.gap);
+    placement_raise     = placed - box.bottom;
+    const double lift   = placed - bottom;
     const double scale = in.mass / base_mass;
     for (unsigned int j = 0; j < weight_nodes.size(); ++j)
       {

@@ -370,6 +370,11 @@ namespace rc_fdem::app
                 if (sequence->stage_ended())
                   {
                     run.log.print(sequence->report(sequence->results().back(), sequence->results().size() - 1));
+                    if (!all_done && sequence->last_placement_raise() > 0.0)
+                      run.log.print("  impact " + std::to_string(sequence->results().size() + 1) +
+                                    ": fragments of an earlier impact lay in the drop-weight's starting place; "
+                                    "it starts " + std::to_string(1e3 * sequence->last_placement_raise()) +
+                                    " mm higher");
                     // the crack pattern and the state after each impact (the last one's in finish())
                     if (!all_done)
                       {

@@ -108,6 +108,16 @@ namespace rc_fdem::app
       return started_in;
     }
 
+    /**
+     * How far above its starting gap the last placed weight had to start, m: fragments of
+     * the beam lay where it would have started (0: none).
+     */
+    double
+    last_placement_raise() const
+    {
+      return placement_raise;
+    }
+
     /** Records the open stage as ending now (the run stopped: end time or failure). */
     void
     close_open_stage(const ExplicitSolver *solver, const std::string &reason, double wall_time);
@@ -205,6 +215,7 @@ namespace rc_fdem::app
     unsigned int stage = 0; // index of the running stage
     unsigned int lifted_in = 0; // see weight_lifted_in()
     unsigned int started_in = 0; // see settling_started_in()
+    double       placement_raise = 0.0; // see last_placement_raise()
     Phase        phase = Phase::impact;
     bool         struck = false, just_ended = false, done = false;
     double       rest_since = -1.0;
