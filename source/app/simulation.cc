@@ -371,10 +371,14 @@ namespace rc_fdem::app
                   {
                     run.log.print(sequence->report(sequence->results().back(), sequence->results().size() - 1));
                     if (!all_done && sequence->last_placement_raise() > 0.0)
-                      run.log.print("  impact " + std::to_string(sequence->results().size() + 1) +
-                                    ": fragments of an earlier impact lay in the drop-weight's starting place; "
-                                    "it starts " + std::to_string(1e3 * sequence->last_placement_raise()) +
-                                    " mm higher");
+                      {
+                        char line[200];
+                        std::snprintf(line, sizeof line,
+                                      "  impact %zu: fragments of an earlier impact lay in the drop-weight's "
+                                      "starting place; it starts %.1f mm higher",
+                                      sequence->results().size() + 1, 1e3 * sequence->last_placement_raise());
+                        run.log.print(line);
+                      }
                     // the crack pattern and the state after each impact (the last one's in finish())
                     if (!all_done)
                       {
