@@ -1,7 +1,7 @@
 #include <rc_fdem/app/impact_sequence.h>
-#include <rc_fdem/loading/placement.h>
 #include <rc_fdem/checkpoint/checkpoint_file.h>
 #include <rc_fdem/contact/contact_pass.h>
+#include <rc_fdem/loading/placement.h>
 #include <rc_fdem/time/explicit_solver.h>
 
 #include <algorithm>

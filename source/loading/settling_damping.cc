@@ -47,16 +47,19 @@ namespace rc_fdem::loading
   void
   SettlingDamping::switch_on_viscous(const double a, const bool after_rebound)
   {
-    kinetic = false, waiting_alpha = a, alpha = 0.0;
-    waiting = after_rebound ? Waiting::for_rise : Waiting::no;
-    if (!after_rebound)
-      start_acting();
+    switch_on(false, a, after_rebound);
   }
 
   void
   SettlingDamping::switch_on_kinetic(const bool after_rebound)
   {
-    kinetic = true, waiting_alpha = 0.0, alpha = 0.0;
+    switch_on(true, 0.0, after_rebound);
+  }
+
+  void
+  SettlingDamping::switch_on(const bool kinetic_form, const double a, const bool after_rebound)
+  {
+    kinetic = kinetic_form, waiting_alpha = a, alpha = 0.0;
     waiting = after_rebound ? Waiting::for_rise : Waiting::no;
     if (!after_rebound)
       start_acting();

@@ -128,6 +128,8 @@ namespace rc_fdem::loading
     };
 
     void
+    switch_on(bool kinetic_form, double alpha, bool after_rebound);
+    void
     start_acting();
 
     double  alpha           = 0.0; // 1/s, acting
