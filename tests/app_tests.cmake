@@ -346,6 +346,10 @@ rc_app_refused(sequence.zero_gap sequence 1 impact_zero_gap.prm ""
                [[entry 'Impact 2/Starting gap': 0 m is not positive: the drop-weight starts above the plate]])
 rc_app_refused(sequence.kinetic_with_coefficient sequence 1 impact_kinetic_with_coefficient.prm ""
                [[entry 'Impact 2/Settling damping': 200 1/s is a coefficient of the viscous settling; 'Settling method = kinetic' takes none]])
+rc_app_refused(sequence.rebounds_without_rebound_start sequence 1 impact_rebounds_without_rebound_start.prm ""
+               [[entry 'Impact 2/Rebounds before settling': 2 rebounds are counted only with 'Settling start = rebound'; the settling starts at the lift here]])
+rc_app_refused(sequence.unknown_settling_start sequence 1 impact_unknown_settling_start.prm ""
+               [[impact_unknown_settling_start\.prm.*The entry value bounce for the entry named Settling start does not match]])
 rc_app_refused(sequence.implausible_mass sequence 1 implausible_impact_mass.prm ""
                [[entry 'Impact 2/Drop-weight mass': 211000 kg is outside the plausible range 0\.001 to 100000 kg \(or 0\): did you mean 211 kg \(g given as kg\)\?]])
 rc_app_refused(sequence.no_end sequence 1 impact_no_end.prm ""

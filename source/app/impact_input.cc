@@ -70,9 +70,17 @@ namespace rc_fdem::app
                     {{"lift", SettlingStart::lift}, {"rebound", SettlingStart::rebound}},
                     "When the settling starts. lift: as the drop-weight is lifted away. "
                     "rebound: once the beam's first rebound after the lift has ended (the "
-                    "vertical momentum of the free nodes, upward, turns downward): the beam "
-                    "rebounds freely, as a lightly damped beam does, and closes the cracks "
-                    "the impact opened, before the settling takes its motion.");
+                    "midspan probe's velocity over 1 ms, upward, turns downward), or its "
+                    "n-th with 'Rebounds before settling = n': the beam rebounds freely, as "
+                    "a lightly damped beam does, and closes the cracks the impact opened, "
+                    "before the settling takes its motion.");
+      add_parameter(prm, "Rebounds before settling", s.rebounds_before_settling,
+                    "With 'Settling start = rebound': how many tops of the beam's free "
+                    "rebounds pass before the settling starts (1: the first). Each one more "
+                    "costs a period of the beam's slowest mode and brings the residual "
+                    "deflection closer to that of a free ring-down (doc/impact_sequences.md). Between two "
+                    "tops the probe must move down faster than 'Rest midspan velocity'.",
+                    Patterns::Integer(1, 100));
     }
   } // namespace
 
@@ -137,6 +145,10 @@ namespace rc_fdem::app
                            number(s.settling_damping) + " 1/s is a coefficient of the viscous "
                            "settling; 'Settling method = kinetic' takes none: leave it at 0, or "
                            "choose 'Settling method = viscous'");
+        if (s.rebounds_before_settling != 1 && s.settling_start != SettlingStart::rebound)
+          throw InputError(file, section + "/Rebounds before settling",
+                           std::to_string(s.rebounds_before_settling) + " rebounds are counted only "
+                           "with 'Settling start = rebound'; the settling starts at the lift here");
         if (s.mass <= 0.0)
           throw InputError(file, section + "/Drop-weight mass",
                            "missing: every impact needs the mass of its drop-weight (> 0 kg)");

@@ -257,12 +257,14 @@ namespace rc_fdem::app
     lifted_in             = stage + 1;
     phase                 = Phase::settling;
     const ImpactStageInput &in            = input.stages[stage];
-    const bool              after_rebound = in.settling_start == SettlingStart::rebound;
+    const unsigned int      rebounds      = in.settling_rebounds();
+    // between two rebounds the beam must move down faster than it would at rest
+    const double descent_speed = in.rest_midspan_velocity;
     if (in.settling_method == SettlingMethod::kinetic)
-      settling.switch_on_kinetic(after_rebound);
+      settling.switch_on_kinetic(rebounds, descent_speed);
     else
-      settling.switch_on_viscous(in.settling_damping, after_rebound);
-    open.settling_started_at = after_rebound ? -1.0 : solver.time();
+      settling.switch_on_viscous(in.settling_damping, rebounds, descent_speed);
+    open.settling_started_at = rebounds > 0 ? -1.0 : solver.time();
   }
 
   void

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace rc_fdem::contact
@@ -34,6 +35,10 @@ namespace rc_fdem::contact
     // break-even near 2 000 pairs: tests/scenes/contact_determinism, about 1 600 pairs,
     // must still run its pairs on 2 threads in app.determinism.contact.)
     constexpr unsigned int min_pairs_per_thread = 768;
+
+    // Allowance [m] for rounding in a gap and a travel: coordinates of order 1 m carry
+    // errors near 1e-16 m, so a pair is skipped only if its boxes are surely apart.
+    constexpr double gap_rounding = 1e-9;
   } // namespace
 
   ContactPass::ContactPass(ContactSetup s)
@@ -216,9 +221,31 @@ namespace rc_fdem::contact
     pair_result.resize(n_pairs);
     pair_dissipation.resize(n_pairs);
     pair_spring_energy.resize(n_pairs);
-    pair_touching.resize(n_pairs);
+    pair_touching.assign(n_pairs, 0); // a pair that is not evaluated is not touching
     need_detection = false;
     ++detections;
+  }
+
+  void
+  ContactPass::measure_pair_gaps(const std::vector<double> &node_x, const std::vector<double> &node_y)
+  {
+    const unsigned int n_candidates = candidates.size();
+    const auto         box_of = [&](const unsigned int e, double &x_min, double &x_max, double &y_min,
+                            double &y_max) {
+      const unsigned int i = candidate_of_triangle[e];
+      const double       x0 = node_x[i], x1 = node_x[n_candidates + i], x2 = node_x[2 * n_candidates + i];
+      const double       y0 = node_y[i], y1 = node_y[n_candidates + i], y2 = node_y[2 * n_candidates + i];
+      x_min = std::min({x0, x1, x2}), x_max = std::max({x0, x1, x2});
+      y_min = std::min({y0, y1, y2}), y_max = std::max({y0, y1, y2});
+    };
+    pair_gap.resize(pair_key.size());
+    for (unsigned int p = 0; p < pair_key.size(); ++p)
+      {
+        double ax0, ax1, ay0, ay1, bx0, bx1, by0, by1;
+        box_of(pair_key[p] >> 32, ax0, ax1, ay0, ay1);
+        box_of(pair_key[p] & 0xffffffffu, bx0, bx1, by0, by1);
+        pair_gap[p] = std::max({bx0 - ax1, ax0 - bx1, by0 - ay1, ay0 - by1});
+      }
   }
 
   void
@@ -240,23 +267,38 @@ namespace rc_fdem::contact
           candidate_node_x[a * n_candidates + i] = state.x[a * n_triangles + candidates[i]];
           candidate_node_y[a * n_candidates + i] = state.y[a * n_triangles + candidates[i]];
         }
-    if (need_detection || trigger.needs_redetection(candidate_node_x, candidate_node_y, setup.buffer))
+    const double travel       = RedetectionTrigger::allowed_travel(setup.buffer);
+    const double moved_square = trigger.largest_travel_squared(candidate_node_x, candidate_node_y);
+    const bool   detected     = need_detection || !(moved_square <= travel * travel);
+    if (detected)
       {
         detect(state);
         trigger.record(candidate_node_x, candidate_node_y);
+        measure_pair_gaps(candidate_node_x, candidate_node_y);
+        reach = 0.0;
       }
-
+    reach = std::max(reach, (detected ? 0.0 : 2.0 * std::sqrt(moved_square)) + gap_rounding);
     const unsigned int n_pairs = pair_key.size();
+    if (detected) // what the box test would give the pairs that are not evaluated
+      for (unsigned int p = 0; p < n_pairs; ++p)
+        if (pair_gap[p] > reach)
+          pair_friction[p].slip = 0.0;
+    unsigned int near_pairs = 0;
+    for (unsigned int p = 0; p < n_pairs; ++p)
+      near_pairs += pair_gap[p] <= reach;
+
     const unsigned int n       = n_triangles;
     const double       t_h = setup.thickness, mu = setup.friction_coefficient;
     const double       spring_per_penalty = setup.tangential_penalty_ratio * t_h;
     const auto        &body = setup.triangle_body;
     // inside the solver's parallel region the pass runs on the thread that took it
     const int threads =
-      omp_in_parallel() ? 1 : std::max(1u, std::min(setup.n_threads, n_pairs / min_pairs_per_thread));
+      omp_in_parallel() ? 1 : std::max(1u, std::min(setup.n_threads, near_pairs / min_pairs_per_thread));
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (unsigned int p = 0; p < n_pairs; ++p)
       {
+        if (pair_gap[p] > reach)
+          continue;
         const unsigned int a = pair_key[p] >> 32, b = pair_key[p] & 0xffffffffu;
         TriangleCorners    c, t;
         for (unsigned int k = 0; k < 3; ++k)
@@ -332,6 +374,7 @@ namespace rc_fdem::contact
           }
       }
     pair_evaluations += n_pairs;
+    near_evaluations += near_pairs;
     touching_evaluations += active_pairs;
     ++steps;
     for (unsigned int q = 0; q < body_pairs.size(); ++q)
@@ -371,9 +414,10 @@ namespace rc_fdem::contact
   {
     char buffer[256];
     std::snprintf(buffer, sizeof buffer,
-                  "contact: %u candidate triangles, %lu detections, %.1f candidate pairs per step "
-                  "of which %.1f touching",
+                  "contact: %u candidate triangles, %lu detections, %.1f candidate pairs per step, "
+                  "%.1f near enough to be evaluated, %.1f touching",
                   n_candidates(), detections, double(pair_evaluations) / std::max(1UL, steps),
+                  double(near_evaluations) / std::max(1UL, steps),
                   double(touching_evaluations) / std::max(1UL, steps));
     return buffer;
   }
@@ -442,7 +486,8 @@ namespace rc_fdem::contact
     out.write("trigger_y", trigger.recorded_y());
     out.write("trigger_has_record", static_cast<unsigned char>(trigger.has_record()));
     out.write("need_detection", static_cast<unsigned char>(need_detection));
-    out.write("counters", std::vector<unsigned long>{detections, pair_evaluations, touching_evaluations, steps});
+    out.write("counters",
+              std::vector<unsigned long>{detections, pair_evaluations, touching_evaluations, steps, near_evaluations});
     out.write("pair_key", pair_key);
     out.write("pair_friction", pair_friction);
     out.write("pair_dissipation", pair_dissipation);
@@ -471,9 +516,13 @@ namespace rc_fdem::contact
     trigger.restore(std::move(x), std::move(y), in.read_value<unsigned char>("trigger_has_record"));
     need_detection = in.read_value<unsigned char>("need_detection");
     std::vector<unsigned long> counters;
-    in.read_sized("counters", counters, 4);
+    in.read("counters", counters);
+    if (counters.size() != 4 && counters.size() != 5)
+      in.read_sized("counters", counters, 5); // names the size it expected
     detections = counters[0], pair_evaluations = counters[1], touching_evaluations = counters[2],
     steps = counters[3];
+    // written before the skin: every candidate pair was evaluated
+    near_evaluations = counters.size() == 5 ? counters[4] : pair_evaluations;
     in.read("pair_key", pair_key);
     const std::size_t n_pairs = pair_key.size();
     in.read_sized("pair_friction", pair_friction, n_pairs);
@@ -481,6 +530,10 @@ namespace rc_fdem::contact
     in.read_sized("pair_spring_energy", pair_spring_energy, n_pairs);
     in.read_sized("pair_touching", pair_touching, n_pairs);
     pair_result.resize(n_pairs); // written before it is read, every step
+    // every pair evaluated until the next detection, as before the skin existed: the
+    // results do not depend on it, so the checkpoint need not carry it
+    pair_gap.assign(n_pairs, -std::numeric_limits<double>::infinity());
+    reach = 0.0;
     in.read_sized("body_pair_force_x", body_pair_force_x, body_pairs.size());
     in.read_sized("body_pair_force_y", body_pair_force_y, body_pairs.size());
     in.read_sized("body_pair_impulse_x", body_pair_impulse_x, body_pairs.size());

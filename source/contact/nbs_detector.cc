@@ -668,34 +668,33 @@ namespace rc_fdem::contact
 
 
 
+  double
+  RedetectionTrigger::largest_travel_squared(const std::vector<double> &node_x,
+                                             const std::vector<double> &node_y) const
+  {
+    constexpr double  never = std::numeric_limits<double>::infinity();
+    const std::size_t n     = recorded_x_.size();
+    if (!has_record_ || node_x.size() != n || node_y.size() != n)
+      return never;
+    const double *x = node_x.data(), *y = node_y.data();
+    const double *x0 = recorded_x_.data(), *y0 = recorded_y_.data();
+    double        largest  = 0.0;
+    bool          not_finite = false;
+    for (std::size_t i = 0; i < n; ++i) // vectorises: no exit inside
+      {
+        const double dx = x[i] - x0[i], dy = y[i] - y0[i], d2 = dx * dx + dy * dy;
+        largest = std::max(largest, d2);
+        not_finite |= !(d2 <= never); // NaN
+      }
+    return not_finite ? never : largest;
+  }
+
   bool
   RedetectionTrigger::needs_redetection(const std::vector<double> &node_x,
                                         const std::vector<double> &node_y,
                                         const double               buffer) const
   {
-    const std::size_t n = recorded_x_.size();
-    if (!has_record_ || node_x.size() != n || node_y.size() != n)
-      return true;
-    const double  travel         = allowed_travel(buffer);
-    const double  travel_squared = travel * travel;
-    const double *x = node_x.data(), *y = node_y.data();
-    const double *x0 = recorded_x_.data(), *y0 = recorded_y_.data();
-    // Blocks without an early exit inside vectorise; the exit between blocks
-    // still stops soon after the first node that has gone too far.
-    constexpr std::size_t block = 256;
-    for (std::size_t begin = 0; begin < n; begin += block)
-      {
-        const std::size_t end     = std::min(n, begin + block);
-        bool              too_far = false;
-        for (std::size_t i = begin; i < end; ++i)
-          {
-            const double dx = x[i] - x0[i], dy = y[i] - y0[i];
-            // written so that NaN counts as too far
-            too_far |= !(dx * dx + dy * dy <= travel_squared);
-          }
-        if (too_far)
-          return true;
-      }
-    return false;
+    const double travel = allowed_travel(buffer);
+    return !(largest_travel_squared(node_x, node_y) <= travel * travel);
   }
 } // namespace rc_fdem::contact

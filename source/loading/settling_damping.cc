@@ -45,23 +45,26 @@ namespace rc_fdem::loading
   }
 
   void
-  SettlingDamping::switch_on_viscous(const double a, const bool after_rebound)
+  SettlingDamping::switch_on_viscous(const double a, const unsigned int rebounds, const double descent_speed)
   {
-    switch_on(false, a, after_rebound);
+    switch_on(false, a, rebounds, descent_speed);
   }
 
   void
-  SettlingDamping::switch_on_kinetic(const bool after_rebound)
+  SettlingDamping::switch_on_kinetic(const unsigned int rebounds, const double descent_speed)
   {
-    switch_on(true, 0.0, after_rebound);
+    switch_on(true, 0.0, rebounds, descent_speed);
   }
 
   void
-  SettlingDamping::switch_on(const bool kinetic_form, const double a, const bool after_rebound)
+  SettlingDamping::switch_on(const bool kinetic_form, const double a, const unsigned int rebounds,
+                             const double descent_speed)
   {
     kinetic = kinetic_form, waiting_alpha = a, alpha = 0.0;
-    waiting = after_rebound ? Waiting::for_rise : Waiting::no;
-    if (!after_rebound)
+    waiting    = rebounds > 0 ? Waiting::for_rise : Waiting::no;
+    tops_left  = rebounds;
+    fall_speed = descent_speed, rise_speed = 0.0;
+    if (rebounds == 0)
       start_acting();
   }
 
@@ -74,7 +77,7 @@ namespace rc_fdem::loading
   void
   SettlingDamping::switch_off()
   {
-    alpha = waiting_alpha = 0.0, kinetic = false, waiting = Waiting::no;
+    alpha = waiting_alpha = 0.0, kinetic = false, waiting = Waiting::no, tops_left = 0;
   }
 
   bool
@@ -82,12 +85,16 @@ namespace rc_fdem::loading
   {
     if (waiting != Waiting::no)
       {
-        if (waiting == Waiting::for_rise && slow_velocity > 0.0)
+        if (waiting == Waiting::for_rise && slow_velocity > rise_speed)
           waiting = Waiting::for_descent;
+        else if (waiting == Waiting::for_descent && slow_velocity <= 0.0 && --tops_left > 0)
+          waiting = Waiting::for_fall; // a top passed, the next rebound to come
+        else if (waiting == Waiting::for_fall && slow_velocity < -fall_speed)
+          waiting = Waiting::for_rise, rise_speed = fall_speed; // the trough: as wide a margin
         else if (waiting == Waiting::for_descent && slow_velocity <= 0.0)
           {
-            // the top of the rebound, as the window sees it: the beam may still be slowing
-            // into it, so the kinetic form's first peak must follow a rise
+            // the top of the last rebound, as the window sees it: the beam may still be
+            // slowing into it, so the kinetic form's first peak must follow a rise
             start_acting();
             last_peak_value = std::numeric_limits<double>::infinity(), must_rise = true;
           }
@@ -126,6 +133,9 @@ namespace rc_fdem::loading
     out.write("waiting_alpha", waiting_alpha);
     out.write("kinetic", static_cast<unsigned int>(kinetic));
     out.write("waiting", static_cast<unsigned int>(waiting));
+    out.write("tops_left", tops_left);
+    out.write("fall_speed", fall_speed);
+    out.write("rise_speed", rise_speed);
     out.write("last_peak_value", last_peak_value);
     out.write("must_rise", static_cast<unsigned int>(must_rise));
     out.write("removed", removed);
@@ -139,9 +149,15 @@ namespace rc_fdem::loading
     waiting_alpha   = in.read_value<double>("waiting_alpha");
     kinetic         = in.read_value<unsigned int>("kinetic") != 0;
     const auto wait = in.read_value<unsigned int>("waiting");
-    if (wait > static_cast<unsigned int>(Waiting::for_descent))
+    if (wait > static_cast<unsigned int>(Waiting::for_fall))
       throw checkpoint::CheckpointError("its settling state is damaged (waiting " + std::to_string(wait) + ")");
     waiting         = static_cast<Waiting>(wait);
+    tops_left       = in.read_value<unsigned int>("tops_left");
+    fall_speed      = in.read_value<double>("fall_speed");
+    rise_speed      = in.read_value<double>("rise_speed");
+    if ((waiting == Waiting::no) != (tops_left == 0))
+      throw checkpoint::CheckpointError("its settling state is damaged (waiting " + std::to_string(wait) +
+                                        " with " + std::to_string(tops_left) + " rebounds to come)");
     last_peak_value = in.read_value<double>("last_peak_value");
     must_rise       = in.read_value<unsigned int>("must_rise") != 0;
     removed         = in.read_value<double>("removed");

@@ -39,6 +39,7 @@ namespace rc_fdem::rebar
                     &J.slip, &J.dowel_force})
       v->assign(J.n, 0.0);
     for (auto *v : {&gap_x_now, &gap_y_now, &opening_now, &window_share, &force_x_now, &force_y_now,
+                    &along_x_now, &along_y_now,
                     &energy_now})
       v->assign(J.n, 0.0);
     pulls_out.assign(J.n, 0);
@@ -174,6 +175,7 @@ namespace rc_fdem::rebar
         if (J.status[j] != BarJointStatus::broken)
           {
             const auto [ux, uy] = crossing_direction(j);
+            along_x_now[j] = ux, along_y_now[j] = uy;
             const double w = gx * ux + gy * uy; // opening along the bar
             if (J.status[j] == BarJointStatus::bonded)
               {
@@ -218,8 +220,8 @@ namespace rc_fdem::rebar
         for (unsigned int i = J.window_begin[j]; i < J.window_begin[j + 1]; ++i)
           if (const unsigned int k = J.window_member[i]; pulls_out[k])
             W += J.window_weight[i] * opening_now[k], m += J.window_weight[i];
-        const auto [ux, uy] = crossing_direction(j);
-        const double t = gap_y_now[j] * ux - gap_x_now[j] * uy; // transverse displacement
+        const double ux = along_x_now[j], uy = along_y_now[j];
+        const double t  = gap_y_now[j] * ux - gap_x_now[j] * uy; // transverse displacement
         const BondSlipLaw &bond  = bond_laws[J.bond_law[j]];
         const SteelLaw    &steel = steel_laws[J.steel_law[j]];
         // pull-out from each face: half the opening along the bar; slip of an isolated
@@ -249,8 +251,8 @@ namespace rc_fdem::rebar
             for (unsigned int i = J.window_begin[j]; i < J.window_begin[j + 1]; ++i)
               if (const unsigned int k = J.window_member[i]; pulls_out[k])
                 N += J.window_weight[i] * window_share[k];
-            const double V      = J.dowel_force[j];
-            const auto [ux, uy] = crossing_direction(j);
+            const double V  = J.dowel_force[j];
+            const double ux = along_x_now[j], uy = along_y_now[j];
             rx = N * ux - V * uy, ry = N * uy + V * ux;
           }
         const double gx = gap_x_now[j], gy = gap_y_now[j];

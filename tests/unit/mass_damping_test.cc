@@ -104,7 +104,7 @@ TEST(MassDamping, TheTrianglePassGivesTheBitsOfTheForcePass)
   ExplicitSolver by_pass(with_pass, dt, 2);
 
   loading::SettlingDamping settling;
-  settling.switch_on_viscous(alpha, false);
+  settling.switch_on_viscous(alpha, 0);
   SolverParts with_rate       = test_support::solver_parts(in_kernel);
   with_rate.mass_damping_rate = settling.rate();
   ExplicitSolver by_kernel(with_rate, dt, 2);
@@ -133,7 +133,7 @@ TEST(MassDamping, ItsWorkClosesTheBalanceAndItsKineticEnergyIsTheState)
   const energy::EnergyLedger start = solver.step_with_energy();
   EXPECT_FALSE(solver.kinetic_energy_after_damped_step()) << "off: no sum";
   EXPECT_EQ(solver.mass_damping_work(), 0.0);
-  settling.switch_on_viscous(alpha, false);
+  settling.switch_on_viscous(alpha, 0);
   double worst_kinetic_error = 0.0;
   while (solver.time() < 5e-3) // alpha t = 2
     {

@@ -126,7 +126,7 @@ TEST(SettlingDamping, KineticResetsComeAtTheSlowModesPeak)
 {
   NodalState               s = two_oscillators(0.01, 0.0);
   loading::SettlingDamping settling;
-  settling.switch_on_kinetic(false);
+  settling.switch_on_kinetic(0);
   const double slow_energy = 0.5 * slow_stiffness * 0.01 * 0.01;
   const double pair_energy = 0.5 * pair_mass * 2.0 * 0.3 * 0.3;
   const auto   r           = run(s, settling, 0.6 * slow_period);
@@ -150,7 +150,7 @@ TEST(SettlingDamping, AfterTheReboundTheSettlingStartsAtTheTopOfTheSwing)
     {
       NodalState               s = two_oscillators(0.0, 1.0);
       loading::SettlingDamping settling;
-      settling.switch_on_kinetic(after_rebound);
+      settling.switch_on_kinetic(after_rebound ? 1 : 0);
       EXPECT_EQ(settling.waiting_for_rebound(), after_rebound);
       const SettlingRun r = run(s, settling, slow_period);
       ASSERT_GT(r.first_reset, 0.0);
@@ -169,12 +169,30 @@ TEST(SettlingDamping, AfterTheReboundTheSettlingStartsAtTheTopOfTheSwing)
     }
 }
 
+// Waiting for two rebounds: the first top (a quarter period) passes, the settling starts at
+// the second (five quarters) and resets at the kinetic peak after it (one and a half
+// periods). The pair's ringing (67 mm/s in the window) flips the window's velocity about 0
+// at the top and at the trough: without the descent speed (0.1 m/s) between them, the
+// jitter counts as tops and the settling starts at the first.
+TEST(SettlingDamping, ItCanWaitForASecondRebound)
+{
+  NodalState               s = two_oscillators(0.0, 1.0);
+  loading::SettlingDamping settling;
+  settling.switch_on_kinetic(2, 0.1);
+  const SettlingRun r = run(s, settling, 2.0 * slow_period);
+  ASSERT_GT(r.first_reset, 0.0);
+  EXPECT_NEAR(r.started, 1.25 * slow_period + 0.5 * window, window);
+  EXPECT_NEAR(r.first_reset, 1.5 * slow_period, 2.0 * dt);
+  EXPECT_LT(std::abs(s.y[0]), 1.0 * 2.0 * dt);
+  EXPECT_EQ(s.vy[0], 0.0);
+}
+
 // The viscous form waits the same way: its rate is 0 until the top of the swing.
 TEST(SettlingDamping, TheViscousFormWaitsForTheReboundToo)
 {
   NodalState               s = two_oscillators(0.0, 1.0);
   loading::SettlingDamping settling;
-  settling.switch_on_viscous(50.0, true);
+  settling.switch_on_viscous(50.0, 1);
   EXPECT_EQ(*settling.rate(), 0.0);
   const SettlingRun r = run(s, settling, 0.3 * slow_period);
   EXPECT_NEAR(r.started, 0.25 * slow_period + 0.5 * window, window);

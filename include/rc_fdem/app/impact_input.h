@@ -18,7 +18,7 @@ namespace rc_fdem::app
   enum class SettlingStart
   {
     lift,   // as the drop-weight is lifted away
-    rebound // at the top of the beam's first rebound after the lift
+    rebound // at the top of the beam's first (or n-th) rebound after the lift
   };
 
   /**
@@ -38,6 +38,14 @@ namespace rc_fdem::app
     SettlingMethod settling_method = SettlingMethod::viscous;
     double settling_damping      = 0.0; // 1/s, mass-proportional (viscous), once the weight is lifted away
     SettlingStart settling_start = SettlingStart::lift;
+    unsigned int  rebounds_before_settling = 1; // tops of free rebounds, with SettlingStart::rebound
+
+    /** Tops of the beam's free rebounds the settling waits for (0: it starts at the lift). */
+    unsigned int
+    settling_rebounds() const
+    {
+      return settling_start == SettlingStart::rebound ? rebounds_before_settling : 0;
+    }
 
     bool
     ends_at_rest() const

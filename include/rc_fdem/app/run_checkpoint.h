@@ -45,8 +45,9 @@ namespace rc_fdem::app
    *  4: the settling without its last forces, which the triangle pass now books in the
    *  step that applies them; session 17.
    *  5: the settling's start (waiting for the rebound), its centre-of-mass peak, and
-   *  the window of the midspan probe's motion; session 24). */
-  inline constexpr unsigned int checkpoint_format_version = 5;
+   *  the window of the midspan probe's motion; session 24.
+   *  6: the settling's count of rebounds still to come; session 25). */
+  inline constexpr unsigned int checkpoint_format_version = 6;
   inline constexpr const char  *checkpoint_file_name      = "checkpoint.h5";
 
   /** Hash of the entries that define the model: all but Output/ and Time/End time. */

@@ -149,6 +149,10 @@ namespace rc_fdem::contact
     open_broken_faces(bool scan_damage);
     void
     detect(const NodalState &state);
+    // the gaps between the pairs' boxes, from candidate node coordinates laid out as
+    // the trigger records them (corner a of candidate i at a * n_candidates + i)
+    void
+    measure_pair_gaps(const std::vector<double> &node_x, const std::vector<double> &node_y);
     bool
     joined(unsigned int a, unsigned int b) const;
     unsigned int
@@ -189,6 +193,14 @@ namespace rc_fdem::contact
     std::vector<ContactResult>  pair_result;
     std::vector<double>         pair_dissipation, pair_spring_energy;
     std::vector<unsigned char>  pair_touching;
+    // Pairs whose boxes were apart at the detection cannot touch before their nodes have
+    // moved half that gap (a Verlet skin per pair): a step evaluates only the pairs whose
+    // gap [m] at the detection (<= 0 where the boxes overlapped) is within `reach`, twice
+    // the largest travel of a node since then. A skipped pair is one the box test would
+    // reject: the same results as evaluating every pair.
+    std::vector<double> pair_gap;
+    double              reach = 0.0; // m; grows, never shrinks, between detections
+    unsigned long       near_evaluations = 0;
 
     // body pairs (a < b) whose forces are recorded
     std::vector<unsigned int> body_pair_of; // n_bodies^2, none if not recorded

@@ -275,6 +275,14 @@ namespace rc_fdem::contact
                       const std::vector<double> &node_y,
                       double                     buffer) const;
 
+    /**
+     * The square of the largest distance [m^2] any node has moved since the recorded
+     * detection: +infinity if a coordinate is not finite, the node count changed or
+     * nothing was recorded. Does not allocate.
+     */
+    double
+    largest_travel_squared(const std::vector<double> &node_x, const std::vector<double> &node_y) const;
+
     /** Largest distance a node may move between detections for a given buffer [m]. */
     static double
     allowed_travel(const double buffer)

@@ -54,10 +54,11 @@ namespace rc_fdem::loading
    *    removes it; no coefficient is needed, and a beam whose cracks have made it soft is
    *    not held back by a damping chosen for the uncracked one. Flying debris carries
    *    momentum too; each reset takes it.
-   * Either form may wait for the beam's first rebound (`after_rebound`): it starts once
+   * Either form may wait for the beam's free rebounds (`rebounds` > 0): it starts once
    * the beam's slow motion (the sequence gives the midspan probe's velocity over a
    * millisecond's window: debris does not move the probe, the ringing of the mesh is
-   * averaged out), upward after the lift, has turned downward (the top of the rebound).
+   * averaged out), upward after the lift, has turned downward (the top of a rebound)
+   * for the rebounds-th time.
    * The rebound is the beam's own motion, which closes the cracks the impact opened; a
    * settling from the lift stops it at its first kinetic peak, as no lightly damped beam
    * would.
@@ -67,12 +68,16 @@ namespace rc_fdem::loading
   class SettlingDamping : public checkpoint::Stateful
   {
   public:
-    /** Viscous settling, alpha [1/s]; 0: off. */
+    /**
+     * Viscous settling, alpha [1/s]; 0: off. It starts after `rebounds` tops of the
+     * beam's free rebounds (0: at once); between two tops the beam must have moved down
+     * faster than `descent_speed` [m/s] (the window's velocity jitters about 0 at a top).
+     */
     void
-    switch_on_viscous(double alpha, bool after_rebound);
-    /** Kinetic damping (the kinetic-energy peak detection starts afresh). */
+    switch_on_viscous(double alpha, unsigned int rebounds, double descent_speed = 0.0);
+    /** Kinetic damping (the kinetic-energy peak detection starts afresh), after `rebounds` tops. */
     void
-    switch_on_kinetic(bool after_rebound);
+    switch_on_kinetic(unsigned int rebounds, double descent_speed = 0.0);
     void
     switch_off();
 
@@ -124,11 +129,12 @@ namespace rc_fdem::loading
     {
       no,         // acting (or off)
       for_rise,   // the beam does not yet move up
-      for_descent // it moves up: the rebound ends when it turns down
+      for_descent, // it moves up: the rebound ends when it turns down
+      for_fall     // past a top, with more to come: until it moves down faster than descent_speed
     };
 
     void
-    switch_on(bool kinetic_form, double alpha, bool after_rebound);
+    switch_on(bool kinetic_form, double alpha, unsigned int rebounds, double descent_speed);
     void
     start_acting();
 
@@ -136,6 +142,9 @@ namespace rc_fdem::loading
     double  waiting_alpha   = 0.0; // 1/s, once the rebound has ended
     bool    kinetic         = false;
     Waiting waiting         = Waiting::no;
+    unsigned int tops_left  = 0;     // tops of rebounds still to pass while waiting
+    double  fall_speed      = 0.0;   // m/s, the descent between two tops
+    double  rise_speed      = 0.0;   // m/s, a rise: 0 after the lift, fall_speed after a fall
     double  last_peak_value = 0.0;   // J, the centre-of-mass energy at the last call
     bool    must_rise       = false; // after the rebound: no peak before the energy has risen
     double  removed         = 0.0;

@@ -194,9 +194,10 @@ namespace rc_fdem::rebar
   private:
     // Scratch of a pass, per bar joint: gap, opening along the bar, whether it pulls out
     // (open, in this pass's zones), its share F_j(W_j) / m_j of its window's force, the
-    // force R it exerts on side A while bonded and its penalty energy.
+    // force R it exerts on side A while bonded and its penalty energy, the bar's
+    // direction there (of joints not broken at the pass's start).
     std::vector<double>        gap_x_now, gap_y_now, opening_now, window_share, force_x_now, force_y_now,
-                               energy_now;
+                               energy_now, along_x_now, along_y_now;
     std::vector<unsigned char> pulls_out;
 
     /** The windows from position, zone_reach and bar_copy (or singletons without them). */
