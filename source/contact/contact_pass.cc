@@ -205,6 +205,7 @@ namespace rc_fdem::contact
         springs.emplace(pair_key[p], pair_friction[p].slip);
     pair_key.clear();
     pair_friction.clear();
+    pair_gap.clear();
     const auto &body = setup.triangle_body;
     for (const auto &[i, j] : candidate_pairs)
       {
@@ -214,8 +215,12 @@ namespace rc_fdem::contact
                        (setup.body_fixed[ba] && setup.body_fixed[bb]))
           continue;
         pair_key.push_back(key_of(a, b));
+        // the gap between the boxes; a pair apart loses its spring, as the box test would
+        // clear it at its first evaluation
+        pair_gap.push_back(std::max({boxes.x_min[j] - boxes.x_max[i], boxes.x_min[i] - boxes.x_max[j],
+                                     boxes.y_min[j] - boxes.y_max[i], boxes.y_min[i] - boxes.y_max[j]}));
         const auto it = springs.find(pair_key.back());
-        pair_friction.push_back({it == springs.end() ? 0.0 : it->second});
+        pair_friction.push_back({it == springs.end() || pair_gap.back() > gap_rounding ? 0.0 : it->second});
       }
     const unsigned int n_pairs = pair_key.size();
     pair_result.resize(n_pairs);
@@ -224,28 +229,6 @@ namespace rc_fdem::contact
     pair_touching.assign(n_pairs, 0); // a pair that is not evaluated is not touching
     need_detection = false;
     ++detections;
-  }
-
-  void
-  ContactPass::measure_pair_gaps(const std::vector<double> &node_x, const std::vector<double> &node_y)
-  {
-    const unsigned int n_candidates = candidates.size();
-    const auto         box_of = [&](const unsigned int e, double &x_min, double &x_max, double &y_min,
-                            double &y_max) {
-      const unsigned int i = candidate_of_triangle[e];
-      const double       x0 = node_x[i], x1 = node_x[n_candidates + i], x2 = node_x[2 * n_candidates + i];
-      const double       y0 = node_y[i], y1 = node_y[n_candidates + i], y2 = node_y[2 * n_candidates + i];
-      x_min = std::min({x0, x1, x2}), x_max = std::max({x0, x1, x2});
-      y_min = std::min({y0, y1, y2}), y_max = std::max({y0, y1, y2});
-    };
-    pair_gap.resize(pair_key.size());
-    for (unsigned int p = 0; p < pair_key.size(); ++p)
-      {
-        double ax0, ax1, ay0, ay1, bx0, bx1, by0, by1;
-        box_of(pair_key[p] >> 32, ax0, ax1, ay0, ay1);
-        box_of(pair_key[p] & 0xffffffffu, bx0, bx1, by0, by1);
-        pair_gap[p] = std::max({bx0 - ax1, ax0 - bx1, by0 - ay1, ay0 - by1});
-      }
   }
 
   void
@@ -274,15 +257,10 @@ namespace rc_fdem::contact
       {
         detect(state);
         trigger.record(candidate_node_x, candidate_node_y);
-        measure_pair_gaps(candidate_node_x, candidate_node_y);
         reach = 0.0;
       }
     reach = std::max(reach, (detected ? 0.0 : 2.0 * std::sqrt(moved_square)) + gap_rounding);
     const unsigned int n_pairs = pair_key.size();
-    if (detected) // what the box test would give the pairs that are not evaluated
-      for (unsigned int p = 0; p < n_pairs; ++p)
-        if (pair_gap[p] > reach)
-          pair_friction[p].slip = 0.0;
     unsigned int near_pairs = 0;
     for (unsigned int p = 0; p < n_pairs; ++p)
       near_pairs += pair_gap[p] <= reach;

@@ -87,16 +87,19 @@ namespace rc_fdem::loading
       {
         if (waiting == Waiting::for_rise && slow_velocity > rise_speed)
           waiting = Waiting::for_descent;
-        else if (waiting == Waiting::for_descent && slow_velocity <= 0.0 && --tops_left > 0)
-          waiting = Waiting::for_fall; // a top passed, the next rebound to come
         else if (waiting == Waiting::for_fall && slow_velocity < -fall_speed)
           waiting = Waiting::for_rise, rise_speed = fall_speed; // the trough: as wide a margin
-        else if (waiting == Waiting::for_descent && slow_velocity <= 0.0)
+        else if (waiting == Waiting::for_descent && slow_velocity <= 0.0) // a top
           {
-            // the top of the last rebound, as the window sees it: the beam may still be
-            // slowing into it, so the kinetic form's first peak must follow a rise
-            start_acting();
-            last_peak_value = std::numeric_limits<double>::infinity(), must_rise = true;
+            if (--tops_left > 0)
+              waiting = Waiting::for_fall; // the next rebound to come
+            else
+              {
+                // the top of the last rebound, as the window sees it: the beam may still be
+                // slowing into it, so the kinetic form's first peak must follow a rise
+                start_acting();
+                last_peak_value = std::numeric_limits<double>::infinity(), must_rise = true;
+              }
           }
         return false;
       }

@@ -149,10 +149,6 @@ namespace rc_fdem::contact
     open_broken_faces(bool scan_damage);
     void
     detect(const NodalState &state);
-    // the gaps between the pairs' boxes, from candidate node coordinates laid out as
-    // the trigger records them (corner a of candidate i at a * n_candidates + i)
-    void
-    measure_pair_gaps(const std::vector<double> &node_x, const std::vector<double> &node_y);
     bool
     joined(unsigned int a, unsigned int b) const;
     unsigned int
