@@ -440,6 +440,42 @@ set_tests_properties(app.restart.sequence_stop app.restart.sequence_sigterm
                      app.restart.sequence_impact_checkpoint app.restart.sequence_stop_kinetic
                      PROPERTIES PROCESSORS 2)
 set_tests_properties(app.restart.sequence_stop PROPERTIES TIMEOUT 400)
+# Bars on their own nodes with bond-slip (doc/theory/bonded_bars.md): the scene of
+# restart.sequence_stop_kinetic with every bar line 'Bond model = bond-slip', written here
+# from that scene and its beam (so that the two cannot drift apart). The bar nodes are
+# state of their own: a restart continues them bit for bit, on 1 and 2 threads, and the
+# kinetic settling sets them at rest with the concrete.
+set(RC_BONDED_SCENE_DIR ${RC_APP_WORK}/bonded_bars_scene)
+file(READ ${RC_APP_SCENES}/impact_sequence/beam.prm rc_beam_text)
+foreach(line bottom top stirrups)
+  string(REPLACE "subsection Bar ${line}\n" "subsection Bar ${line}\n  set Bond model   = bond-slip\n"
+         rc_beam_text "${rc_beam_text}")
+endforeach()
+string(REGEX REPLACE "  set Strain probe = [^\n]*\n" "" rc_beam_text "${rc_beam_text}")
+file(WRITE ${RC_BONDED_SCENE_DIR}/bonded_beam.prm "${rc_beam_text}")
+file(READ ${RC_APP_SCENES}/impact_sequence/kinetic_settling.prm rc_scene_text)
+string(REPLACE "include beam.prm" "include bonded_beam.prm" rc_scene_text "${rc_scene_text}")
+string(REPLACE "set Name = kinetic_settling" "set Name = bonded_bars" rc_scene_text "${rc_scene_text}")
+file(WRITE ${RC_BONDED_SCENE_DIR}/scene.prm "${rc_scene_text}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${RC_APP_SCENES}/impact_sequence/beam.prm ${RC_APP_SCENES}/impact_sequence/kinetic_settling.prm)
+rc_app_test(restart.bonded_bars "restart;sequence;rebar" check_restart.cmake
+            -DSCENE=${RC_BONDED_SCENE_DIR}/scene.prm
+            -DMODE=stop "-DTHREADS=1|2" "-DSTOP_AFTER=settling:1|impact:2")
+# and the fragmenting beam of determinism.rebar with its bars on their own nodes: the same
+# output on 1 and 2 threads (this beam is large enough to run on both)
+set(RC_BONDED_DETERMINISM_DIR ${RC_APP_WORK}/bonded_bars_determinism_scene)
+file(READ ${RC_APP_SCENES}/rebar_determinism/scene.prm rc_scene_text)
+foreach(line bottom top stirrups)
+  string(REPLACE "subsection Bar ${line}\n" "subsection Bar ${line}\n  set Bond model   = bond-slip\n"
+         rc_scene_text "${rc_scene_text}")
+endforeach()
+string(REGEX REPLACE "  set Strain probe = [^\n]*\n" "" rc_scene_text "${rc_scene_text}")
+file(WRITE ${RC_BONDED_DETERMINISM_DIR}/scene.prm "${rc_scene_text}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RC_APP_SCENES}/rebar_determinism/scene.prm)
+rc_app_test(determinism.bonded_bars "determinism;rebar" check_determinism.cmake
+            -DSCENE_DIR=${RC_BONDED_DETERMINISM_DIR} "-DTHREAD_COUNTS=1|2")
+set_tests_properties(app.restart.bonded_bars app.determinism.bonded_bars PROPERTIES PROCESSORS 2)
 
 # ------------------------------------------------------------------ performance: what each effect cost
 # summary.json's "effects" list every effect the scene switched on, and add up to the

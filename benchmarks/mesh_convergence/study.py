@@ -67,6 +67,8 @@ VARIANTS = {
     # zones on the bottom and top bars only, the stirrups each crossing a crack
     "chord_zones": {f"Bar {b}": {"Crack spacing": "0.18", "Pull-out zone": "crack spacing"}
                     for b in ("bottom", "top")},
+    # every bar on its own nodes, tied to the concrete by bond-slip (doc/theory/bonded_bars.md)
+    "bond_slip": {f"Bar {b}": {"Bond model": "bond-slip", "Strain probe": ""} for b in BARS},
     "elastic_steel": {"Steel longitudinal": {"Yield stress": "4640e6", "Ultimate stress": "6300e6"},
                       "Steel stirrup": {"Yield stress": "6050e6", "Ultimate stress": "6520e6"}},
 }

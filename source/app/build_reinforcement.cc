@@ -34,6 +34,58 @@ namespace rc_fdem::app
     }
   } // namespace
 
+  rebar::EmbeddedBar
+  embed_bar_copy(const Scene &scene, const Model &model, const rebar::BarEmbedder &embedder,
+                 const BarLineInput &bar, const unsigned int copy)
+  {
+    const auto &mesh = model.mesh;
+    const std::string section = "Bar " + bar.name;
+    const rebar::Point2 start{bar.start_x + copy * bar.offset_x, bar.start_y + copy * bar.offset_y};
+    const rebar::Point2 end{bar.end_x + copy * bar.offset_x, bar.end_y + copy * bar.offset_y};
+    const std::string name =
+      bar.name + (bar.copies > 1 ? " (copy " + std::to_string(copy + 1) + ")" : "");
+    rebar::EmbeddedBar embedded;
+    try
+      {
+        embedded = embedder.embed(name, start, end);
+      }
+    catch (const std::invalid_argument &e)
+      {
+        throw InputError(scene.file, section + "/Start point, End point", e.what());
+      }
+    // A bar is reinforcement of a deformable body (the concrete), not of the plate,
+    // the drop-weight or a support that it may run into.
+    for (const auto &el : embedded.elements)
+      if (const auto &host = scene.bodies[mesh.triangle_body[el.triangle]];
+          host.role != BodyRole::deformable)
+        throw InputError(scene.file, section + "/Start point, End point",
+                         "rebar '" + name + "' runs through body '" + host.name +
+                           "', which is not a deformable body (a plate, drop-weight, "
+                           "support or hold-down): bars reinforce the concrete only");
+    // The bar's two sides (the axis shifted by the radius) must be in the concrete
+    // too: a bar on a face, or with less cover than its radius, would be half outside.
+    {
+      const double length = std::hypot(end.x - start.x, end.y - start.y);
+      const double r = 0.5 * bar.diameter;
+      const double nx = -(end.y - start.y) / length * r, ny = (end.x - start.x) / length * r;
+      for (const double side : {-1.0, 1.0})
+        try
+          {
+            embedder.embed(name, {start.x + side * nx, start.y + side * ny},
+                           {end.x + side * nx, end.y + side * ny});
+          }
+        catch (const std::invalid_argument &)
+          {
+            std::ostringstream problem;
+            problem << "rebar '" << name << "' lies on a face of the concrete or has less "
+                    << "cover than its radius (" << r << " m): its side "
+                    << (side < 0 ? "right" : "left") << " of the axis leaves the concrete";
+            throw InputError(scene.file, section + "/Start point, End point", problem.str());
+          }
+    }
+    return embedded;
+  }
+
   std::unique_ptr<rebar::RebarPass>
   build_reinforcement(const Scene &scene, const Model &model, std::vector<RankOneStiffness> &stiffness_terms)
   {
@@ -55,13 +107,17 @@ namespace rc_fdem::app
 
     auto &E = pass->elements;
     auto &J = pass->bar_joints;
+    unsigned int embedded_lines = 0;
     unsigned int physical_bar = 0; // each copy of each line: the crossings that may pull out together
     for (unsigned int line = 0; line < input.bars.size(); ++line)
       {
         const auto &bar     = input.bars[line];
         const auto &steel   = input.steels[bar.steel];
         const std::string section = "Bar " + bar.name;
-        pass->bar_names.push_back(bar.name);
+        pass->bar_names.push_back(bar.name); // every line, so that a line's index names it
+        if (bar.bond_model != BarLineInput::BondModel::crack_slip)
+          continue; // its own pass (build_bonded_bars.h)
+        ++embedded_lines;
         auto bond_law = [&](const unsigned int material) {
           const auto key = std::make_pair(line, material);
           const auto it  = bond_law_of.find(key);
@@ -102,47 +158,7 @@ namespace rc_fdem::app
           {
             const rebar::Point2 start{bar.start_x + copy * bar.offset_x, bar.start_y + copy * bar.offset_y};
             const rebar::Point2 end{bar.end_x + copy * bar.offset_x, bar.end_y + copy * bar.offset_y};
-            const std::string name =
-              bar.name + (bar.copies > 1 ? " (copy " + std::to_string(copy + 1) + ")" : "");
-            rebar::EmbeddedBar embedded;
-            try
-              {
-                embedded = embedder.embed(name, start, end);
-              }
-            catch (const std::invalid_argument &e)
-              {
-                throw InputError(scene.file, section + "/Start point, End point", e.what());
-              }
-            // A bar is reinforcement of a deformable body (the concrete), not of the plate,
-            // the drop-weight or a support that it may run into.
-            for (const auto &el : embedded.elements)
-              if (const auto &host = scene.bodies[mesh.triangle_body[el.triangle]];
-                  host.role != BodyRole::deformable)
-                throw InputError(scene.file, section + "/Start point, End point",
-                                 "rebar '" + name + "' runs through body '" + host.name +
-                                   "', which is not a deformable body (a plate, drop-weight, "
-                                   "support or hold-down): bars reinforce the concrete only");
-            // The bar's two sides (the axis shifted by the radius) must be in the concrete
-            // too: a bar on a face, or with less cover than its radius, would be half outside.
-            {
-              const double length = std::hypot(end.x - start.x, end.y - start.y);
-              const double r = 0.5 * bar.diameter;
-              const double nx = -(end.y - start.y) / length * r, ny = (end.x - start.x) / length * r;
-              for (const double side : {-1.0, 1.0})
-                try
-                  {
-                    embedder.embed(name, {start.x + side * nx, start.y + side * ny},
-                                   {end.x + side * nx, end.y + side * ny});
-                  }
-                catch (const std::invalid_argument &)
-                  {
-                    std::ostringstream problem;
-                    problem << "rebar '" << name << "' lies on a face of the concrete or has less "
-                            << "cover than its radius (" << r << " m): its side "
-                            << (side < 0 ? "right" : "left") << " of the axis leaves the concrete";
-                    throw InputError(scene.file, section + "/Start point, End point", problem.str());
-                  }
-            }
+            const rebar::EmbeddedBar embedded = embed_bar_copy(scene, model, embedder, bar, copy);
             const unsigned int first = E.n;
             for (const auto &el : embedded.elements)
               {
@@ -246,6 +262,8 @@ namespace rc_fdem::app
             pass->probes.push_back(probe);
           }
       }
+    if (embedded_lines == 0)
+      return nullptr;
     pass->initialise_state();
     pass->add_stiffness_terms(stiffness_terms, mesh.reference_x, mesh.reference_y);
     return pass;

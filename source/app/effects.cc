@@ -1,3 +1,4 @@
+#include <rc_fdem/app/build_bonded_bars.h>
 #include <rc_fdem/app/build_contact.h>
 #include <rc_fdem/app/build_damping.h>
 #include <rc_fdem/app/build_fracture.h>
@@ -280,29 +281,125 @@ namespace rc_fdem::app
         return nullptr;
       return std::make_unique<BarBuilder>(std::move(pass), std::move(terms));
     }
+    // bars with their own nodes and bond-slip ('Bond model = bond-slip'): their nodes
+    // are stable on their own at a step the builder checks against the run's bound
+    class BondedBarBuilder final : public EffectBuilder
+    {
+    public:
+      explicit BondedBarBuilder(std::unique_ptr<rebar::BondedBarPass> pass)
+        : pass(std::move(pass))
+      {}
+
+      void
+      add_stiffness(EffectStiffness &s) override
+      {
+        if (s.per_node.empty())
+          s.per_node.assign(n_nodes, 0.0);
+        pass->add_concrete_stiffness(s.per_node);
+      }
+
+      std::unique_ptr<ForcePass>
+      build(Model &model) override
+      {
+        // the bar nodes' own bound, where it is below the concrete's
+        if (const double own = pass->critical_time_step(); own < model.critical.dt_critical)
+          {
+            model.critical.dt_critical    = own;
+            model.critical.dt_row_sum     = std::min(model.critical.dt_row_sum, own);
+            model.critical.limit          = CriticalTimeStep::Limit::bar;
+            model.critical.limiting_node  = pass->nodes.host_node[0][0];
+            model.critical.damping_factor = 1.0;
+          }
+        model.bonded_bars = pass.get(); // their output and per-impact yield counts
+        return std::move(pass);
+      }
+
+      unsigned int n_nodes = 0;
+
+    private:
+      std::unique_ptr<rebar::BondedBarPass> pass;
+    };
+
+    std::unique_ptr<EffectBuilder>
+    plan_bonded_bar_effect(const Scene &scene, const Model &model, unsigned int)
+    {
+      auto pass = build_bonded_bars(scene, model);
+      if (!pass)
+        return nullptr;
+      auto builder     = std::make_unique<BondedBarBuilder>(std::move(pass));
+      builder->n_nodes = model.mesh.n_nodes();
+      return builder;
+    }
+
+    // the steels the lines of one bond model use, for its report line
+    std::string
+    steels_of(const Scene &scene, const BarLineInput::BondModel model)
+    {
+      std::string out = "; steels";
+      for (unsigned int i = 0; i < scene.reinforcement.steels.size(); ++i)
+        {
+          const auto &lines = scene.reinforcement.bars;
+          if (std::none_of(lines.begin(), lines.end(),
+                           [&](const BarLineInput &b) { return b.bond_model == model && b.steel == i; }))
+            continue;
+          const auto &s = scene.reinforcement.steels[i];
+          out += format(" %s (E %.4g Pa, f_y %.4g Pa, f_u %.4g Pa)", s.name.c_str(), s.law.elastic_modulus,
+                        s.law.yield_stress, s.law.ultimate_stress);
+        }
+      return out;
+    }
+
+    // the lines of one bond model, "name (...), name (...)"; empty if there is none
+    std::string
+    lines_of(const Scene &scene, const BarLineInput::BondModel model, std::string (*describe)(const Scene &, const BarLineInput &))
+    {
+      std::string  out;
+      unsigned int n = 0;
+      for (const auto &b : scene.reinforcement.bars)
+        if (b.bond_model == model)
+          out += (n++ == 0 ? " " : ", ") + describe(scene, b);
+      return n == 0 ? "" : format("%u line(s) of", n) + out;
+    }
+
+    std::string
+    describe_embedded_line(const Scene &scene, const BarLineInput &b)
+    {
+      return format("%s (%u x %g mm, %s%s, crack spacing %s, %s)", b.name.c_str(), b.count, b.diameter * 1e3,
+                    scene.reinforcement.steels[b.steel].name.c_str(),
+                    b.copies > 1 ? format(", %u copies", b.copies).c_str() : "",
+                    b.crack_spacing > 0.0 ? format("%g m", b.crack_spacing).c_str() :
+                                            "h / 2 per joint, the paper's: mesh-dependent",
+                    b.pull_out == BarLineInput::PullOutZone::tapered ?
+                      "open crossings pull out as one crack, weighted down to 0 at l_cr" :
+                    b.pull_out == BarLineInput::PullOutZone::crack_spacing ?
+                      "open crossings within l_cr / 2 pull out as one crack" :
+                      "every open crossing pulls out as a crack");
+    }
+
+    std::string
+    describe_bonded_line(const Scene &scene, const BarLineInput &b)
+    {
+      return format("%s (%u x %g mm, %s%s, nodes %g m apart, bond strength %s, slip at it %g m)", b.name.c_str(),
+                    b.count, b.diameter * 1e3, scene.reinforcement.steels[b.steel].name.c_str(),
+                    b.copies > 1 ? format(", %u copies", b.copies).c_str() : "", b.node_spacing,
+                    b.bond_strength > 0.0 ? format("%g Pa", b.bond_strength).c_str() : "2.5 sqrt(f_c)",
+                    b.bond_peak_slip);
+    }
+
     std::string
     describe_bars(const Scene &scene, const Model &)
     {
-      if (scene.reinforcement.empty())
-        return "";
-      std::string out = format("    bars: %zu line(s) of", scene.reinforcement.bars.size());
-      for (const auto &b : scene.reinforcement.bars)
-        out += format(" %s (%u x %g mm, %s%s, crack spacing %s, %s)%s", b.name.c_str(), b.count,
-                      b.diameter * 1e3, scene.reinforcement.steels[b.steel].name.c_str(),
-                      b.copies > 1 ? format(", %u copies", b.copies).c_str() : "",
-                      b.crack_spacing > 0.0 ? format("%g m", b.crack_spacing).c_str() :
-                                              "h / 2 per joint, the paper's: mesh-dependent",
-                      b.pull_out == BarLineInput::PullOutZone::tapered ?
-                        "open crossings pull out as one crack, weighted down to 0 at l_cr" :
-                      b.pull_out == BarLineInput::PullOutZone::crack_spacing ?
-                        "open crossings within l_cr / 2 pull out as one crack" :
-                        "every open crossing pulls out as a crack",
-                      &b == &scene.reinforcement.bars.back() ? "" : ",");
-      out += "; steels";
-      for (const auto &s : scene.reinforcement.steels)
-        out += format(" %s (E %.4g Pa, f_y %.4g Pa, f_u %.4g Pa)", s.name.c_str(),
-                      s.law.elastic_modulus, s.law.yield_stress, s.law.ultimate_stress);
-      return out + '\n';
+      const std::string lines = lines_of(scene, BarLineInput::BondModel::crack_slip, &describe_embedded_line);
+      return lines.empty() ? "" : "    bars: " + lines + steels_of(scene, BarLineInput::BondModel::crack_slip) + '\n';
+    }
+
+    std::string
+    describe_bonded_bars(const Scene &scene, const Model &)
+    {
+      const std::string lines = lines_of(scene, BarLineInput::BondModel::bond_slip, &describe_bonded_line);
+      return lines.empty() ? "" :
+                             "    bonded bars (own nodes, bond-slip): " + lines +
+                               steels_of(scene, BarLineInput::BondModel::bond_slip) + '\n';
     }
   } // namespace
 
@@ -316,6 +413,7 @@ namespace rc_fdem::app
       {"contact", &plan_contact_effect, &describe_contact, &declare_contact_entries, &check_contact_entries},
       {"aggregate interlock", &plan_interlock_effect, &describe_interlock},
       {"bars", &plan_bar_effect, &describe_bars},
+      {"bonded bars", &plan_bonded_bar_effect, &describe_bonded_bars},
     };
     return table;
   }

@@ -313,6 +313,12 @@ namespace rc_fdem::app
           r.yielded_bars += model.rebar->element_state(e) >= 1.0;
         r.yielded_bars += model.rebar->n_yielded_joints();
       }
+    if (model.bonded_bars)
+      {
+        const auto &S = model.bonded_bars->segments;
+        for (unsigned int k = 0; k < S.n; ++k)
+          r.yielded_bars += S.steel[k].plastic_strain != 0.0 || S.steel[k].ruptured;
+      }
     r.settling_energy = settling.removed_energy() - settling_at_start;
     r.wall_time       = wall_time - wall_at_start;
     return r;
@@ -385,7 +391,9 @@ namespace rc_fdem::app
       {
         // the rebound's end; the kinetic form's resets
         const bool waited = settling.waiting_for_rebound();
-        settling.after_step(model.state, dt, probe_motion.velocity());
+        if (settling.after_step(model.state, dt, probe_motion.velocity()))
+          for (const auto &pass : model.force_passes)
+            settling.book_reset_of_own_nodes(pass->stop_own_nodes(dt));
         if (waited && !settling.waiting_for_rebound())
           open.settling_started_at = t, started_in = stage + 1;
       }

@@ -24,6 +24,10 @@ namespace rc_fdem::app
       {"crack spacing", BarLineInput::PullOutZone::crack_spacing},
       {"tapered crack spacing", BarLineInput::PullOutZone::tapered}};
 
+    const std::vector<std::pair<std::string, BarLineInput::BondModel>> bond_models = {
+      {"crack slip", BarLineInput::BondModel::crack_slip},
+      {"bond-slip", BarLineInput::BondModel::bond_slip}};
+
     std::string
     name_of(const BarLineInput::PullOutZone zone)
     {
@@ -58,6 +62,10 @@ namespace rc_fdem::app
       add_parameter(prm, "Post-yield slip coefficient", s.post_yield_slip_coefficient,
                     "c_pl of the post-yield slip envelope s = s_y + c_pl (f_u - f_y)[MPa] "
                     "(eps - eps_sh) [1/MPa] (see doc/theory/reinforcement.md 2.2).",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Density", s.density,
+                    "Density of the steel [kg/m^3]: the mass of a bar line with 'Bond model = "
+                    "bond-slip' (embedded bars add no mass).",
                     Patterns::Double(0.0));
     }
 
@@ -109,6 +117,31 @@ namespace rc_fdem::app
                     "opening. 'tapered crack spacing': the same zone, with each neighbour's "
                     "weight falling linearly with its distance, to zero at l_cr, so that "
                     "a crossing near the zone's edge enters it gradually.");
+      add_selection(prm, "Bond model", b.bond_model, bond_models,
+                    "How the bars hold to the concrete. 'crack slip': embedded in the "
+                    "triangles (they stretch with them) and slipping only where a crack "
+                    "crosses them, by the slip-strain law of the paper (eqs. 8-13). "
+                    "'bond-slip': a chain of nodes of their own ('Bar node spacing' apart), "
+                    "steel segments and the bar's bending stiffness between them, each node "
+                    "tied to the concrete by a bond stress-slip law along the bar (fib Model "
+                    "Code 2010, 'Bond strength', 'Slip at bond strength') and the foundation "
+                    "modulus across it (doc/theory/bonded_bars.md): the cracks then take their "
+                    "spacing from the bond, not from the mesh. 'Crack spacing', 'Pull-out "
+                    "zone', 'Curvature length' and 'Strain probe' are of the crack slip model.");
+      add_parameter(prm, "Bond strength", b.bond_strength,
+                    "tau_max of the bond stress-slip law [Pa] ('Bond model = bond-slip'); 0: "
+                    "2.5 sqrt(f_c[MPa]) MPa, fib Model Code 2010 for good bond in confined "
+                    "concrete (pull-out).",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Slip at bond strength", b.bond_peak_slip,
+                    "s_1 of the bond stress-slip law [m] ('Bond model = bond-slip'); the "
+                    "plateau ends at 2 s_1, the bond falls to 0.4 tau_max at 10 s_1.",
+                    Patterns::Double(0.0));
+      add_parameter(prm, "Bar node spacing", b.node_spacing,
+                    "Distance of the nodes of a bar with 'Bond model = bond-slip' [m]: a "
+                    "discretisation of the bar, to be well below the bond's transfer length "
+                    "(about 0.1 m in the Toronto beams) and near the concrete's element size.",
+                    Patterns::Double(0.0));
       add_parameter(prm, "Curvature yield weight", b.curvature_yield_weight,
                     "Weight of the yield reduction by the dowel's bending [-]; 0: none.",
                     Patterns::Double(0.0, 1.0));
@@ -233,6 +266,18 @@ namespace rc_fdem::app
                            "'" + name_of(b.pull_out) + "' needs a positive 'Crack spacing' (with 0, l_cr is "
                            "half the element size at each crossing and the zone would be a "
                            "property of the mesh)");
+        if (b.bond_model == BarLineInput::BondModel::bond_slip)
+          {
+            if (!(b.bond_peak_slip > 5e-5))
+              throw InputError(file, section + "/Slip at bond strength",
+                               "must exceed the bond law's elastic slip, 5e-5 m");
+            if (!(b.node_spacing > 0.0))
+              throw InputError(file, section + "/Bar node spacing", "must be positive");
+            if (!b.probe_text.empty())
+              throw InputError(file, section + "/Strain probe",
+                               "is of the crack slip model; a bar with 'Bond model = bond-slip' "
+                               "reports its largest strain and slip in history.csv");
+          }
         if (!b.probe_text.empty())
           {
             const auto parts = split_list(b.probe_text);

@@ -33,7 +33,7 @@ namespace rc_fdem::app
   {
     if (with_fracture)
       joints.emplace(folder);
-    if (model.rebar)
+    if (model.rebar || model.bonded_bars)
       bars.emplace(folder);
     if (restart)
       {
@@ -68,7 +68,7 @@ namespace rc_fdem::app
     if (joints)
       joints->write(time, model.fracture_groups, model.state);
     if (bars)
-      bars->write(time, *model.rebar, model.state);
+      bars->write(time, model.rebar, model.bonded_bars, model.state);
   }
 
   void

@@ -30,9 +30,46 @@ namespace rc_fdem::output
   {}
 
   void
-  BarVtuWriter::write(const double time, const rebar::RebarPass &bars, const NodalState &s)
+  BarVtuWriter::write(const double time, const rebar::RebarPass *embedded, const rebar::BondedBarPass *bonded,
+                      const NodalState &s)
   {
     std::vector<dealii::DataOutBase::Patch<1, 2>> patches;
+    if (embedded)
+      add_embedded(*embedded, s, patches);
+    if (bonded)
+      add_bonded(*bonded, patches);
+    const std::vector<std::string> names = {"kind", "stress", "strain", "plastic_strain",
+                                            "slip", "dowel_force", "state", "bar"};
+    write_line_series(patches, names, time, directory, "bars", times_and_files);
+  }
+
+  void
+  BarVtuWriter::add_bonded(const rebar::BondedBarPass &bars, std::vector<dealii::DataOutBase::Patch<1, 2>> &patches)
+  {
+    const auto &N = bars.nodes;
+    const auto &S = bars.segments;
+    for (unsigned int k = 0; k < S.n; ++k)
+      {
+        const unsigned int a = S.node0[k], b = S.node1[k];
+        auto patch = line_patch(N.x[a], N.y[a], N.x[b], N.y[b], patches.size(), n_fields);
+        const auto &steel = S.steel[k];
+        const auto &law   = bars.steel_laws[S.steel_law[k]];
+        set_line_field(patch, kind, 2.0);
+        set_line_field(patch, stress, law.stress(steel));
+        set_line_field(patch, strain, steel.strain);
+        set_line_field(patch, plastic_strain, steel.plastic_strain);
+        set_line_field(patch, slip, 0.5 * (N.bond[a].slip + N.bond[b].slip));
+        set_line_field(patch, dowel_force, 0.0);
+        set_line_field(patch, state_field, steel.ruptured ? 2.0 : steel.plastic_strain != 0.0 ? 1.0 : 0.0);
+        set_line_field(patch, bar_field, S.bar[k]);
+        patches.push_back(std::move(patch));
+      }
+  }
+
+  void
+  BarVtuWriter::add_embedded(const rebar::RebarPass &bars, const NodalState &s,
+                             std::vector<dealii::DataOutBase::Patch<1, 2>> &patches)
+  {
     const auto &E = bars.elements;
     for (unsigned int e = 0; e < E.n; ++e)
       {
@@ -78,8 +115,5 @@ namespace rc_fdem::output
         set_line_field(patch, bar_field, J.bar[j]);
         patches.push_back(std::move(patch));
       }
-    const std::vector<std::string> names = {"kind", "stress", "strain", "plastic_strain",
-                                            "slip", "dowel_force", "state", "bar"};
-    write_line_series(patches, names, time, directory, "bars", times_and_files);
   }
 } // namespace rc_fdem::output

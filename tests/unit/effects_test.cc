@@ -78,7 +78,7 @@ TEST(Effects, TheTableNamesTheInSolverEffectsThenTheForcePassesInTheOrderTheirLo
       EXPECT_NE(e.describe, nullptr) << e.name;
     }
   EXPECT_EQ(names, (std::vector<std::string>{"viscous damping", "gravity", "fracture", "contact",
-                                             "aggregate interlock", "bars"}));
+                                             "aggregate interlock", "bars", "bonded bars"}));
 }
 
 TEST(Effects, AReinforcedFracturingSceneGetsEveryPassInTableOrder)
@@ -98,10 +98,10 @@ TEST(Effects, AReinforcedFracturingSceneGetsEveryPassInTableOrder)
   ASSERT_EQ(model.fracture_groups.size(), 1u);
   EXPECT_GT(model.fracture_groups[0].joints.n_joints, 0u);
   EXPECT_EQ(model.fracture_groups[0].joints.n_joints + model.joints.n_joints, model.mesh.joints.size());
-  // every row the scene asks for states itself, gravity (off here) does not
+  // every row the scene asks for states itself, gravity and bonded bars (off here) do not
   for (const auto &[name, text] : descriptions(scene, model))
     {
-      if (name == "gravity")
+      if (name == "gravity" || name == "bonded bars")
         {
           EXPECT_EQ(text, "");
         }
@@ -175,7 +175,7 @@ TEST(Effects, TheGravityRowSetsTheAcceleration)
 TEST(Effects, TheContactRowDeclaresTheContactSection)
 {
   const auto &all = app::effects();
-  ASSERT_EQ(all.size(), 6u);
+  ASSERT_EQ(all.size(), 7u);
   for (const auto &e : all)
     {
       if (std::string(e.name) != "contact")

@@ -9,6 +9,7 @@
 #include <rc_fdem/loading/constraint.h>
 #include <rc_fdem/mesh/discrete_mesh.h>
 #include <rc_fdem/output/probe.h>
+#include <rc_fdem/rebar/bonded_bar_pass.h>
 #include <rc_fdem/rebar/rebar_pass.h>
 #include <rc_fdem/time/critical_time_step.h>
 #include <rc_fdem/time/force_pass.h>
@@ -46,6 +47,7 @@ namespace rc_fdem::app
     std::vector<std::unique_ptr<ForcePass>> force_passes;
     NodalLoads                              loads; // sized only when there are passes
     rebar::RebarPass *rebar = nullptr; // the bars' pass among force_passes, for output; none: nullptr
+    rebar::BondedBarPass *bonded_bars = nullptr; // the bars with own nodes ('Bond model = bond-slip'), the same
     // the contact pass among force_passes (forces between bodies, for the impact
     // sequence and the report); none: nullptr
     const contact::ContactPass *contact = nullptr;

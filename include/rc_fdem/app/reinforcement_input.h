@@ -28,6 +28,7 @@ namespace rc_fdem::app
     rebar::SteelParameters law = default_steel_parameters();
     double                 unloading_beta              = 1.0;   // beta of eq. 10
     double                 post_yield_slip_coefficient = 0.047; // c_pl, 1/MPa
+    double                 density                     = 7850.0; // kg/m^3 (bonded bars' mass)
   };
 
   /**
@@ -46,6 +47,13 @@ namespace rc_fdem::app
       tapered        // the same zone, the neighbours' weights falling to zero at l_cr
     };
 
+    /** How the bar holds to the concrete (the 'Bond model' entry). */
+    enum class BondModel
+    {
+      crack_slip, // embedded in the triangles, slip only at cracks (the paper)
+      bond_slip   // own nodes, bond stress-slip along the bar (doc/theory/bonded_bars.md)
+    };
+
     std::string  name;
     std::string  steel_name; // the 'Steel' entry, resolved into `steel`
     unsigned int steel = 0;
@@ -60,6 +68,10 @@ namespace rc_fdem::app
     double       curvature_yield_weight = 1.0;    // weight of the yield reduction by curvature
     double       crack_spacing          = 0.0;    // l_cr of eqs. 12-13, m; 0: h / 2 per joint (paper)
     PullOutZone  pull_out = PullOutZone::crossing; // the 'Pull-out zone' entry
+    BondModel    bond_model = BondModel::crack_slip; // the 'Bond model' entry
+    double       bond_strength = 0.0;     // tau_max, Pa; 0: 2.5 sqrt(f_c) (fib MC 2010, pull-out)
+    double       bond_peak_slip = 1e-3;   // s_1, m
+    double       node_spacing   = 0.0125; // bonded bars: distance of the bar's nodes, m
     std::string  probe_text;                      // the 'Strain probe' entry: empty, or 'x, y'
     bool         probe = false;                   // strain probe near (probe_x, probe_y)
     double       probe_x = 0.0, probe_y = 0.0;

@@ -117,6 +117,13 @@ namespace rc_fdem::loading
     void
     load(const checkpoint::CheckpointReader &file, const std::string &prefix) override;
 
+    /** Books the kinetic energy of nodes a force pass integrates, set at rest with the solver's. */
+    void
+    book_reset_of_own_nodes(const double energy)
+    {
+      removed += energy;
+    }
+
     /** Work the damping removed up to the last step, J (positive). */
     double
     removed_energy() const

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <rc_fdem/rebar/bonded_bar_pass.h>
 #include <rc_fdem/rebar/rebar_pass.h>
 #include <rc_fdem/time/nodal_state.h>
+
+#include <deal.II/base/data_out_base.h>
 
 #include <string>
 #include <utility>
@@ -17,6 +20,8 @@ namespace rc_fdem::output
    * (axial, Pa), strain, plastic_strain, slip (pull-out from one crack face, m; joints),
    * dowel_force (N; joints), state (elements: 0 elastic, 1 yielded, 2 ruptured; joints:
    * 0 bonded, 1 open, 2 open and yielded, 3 broken), bar (index of the bar line).
+   * Bars with their own nodes (rebar::BondedBarPass) are their segments (kind 2, state
+   * as an element's, slip the mean bond slip of its two nodes).
    * No date in the files, so reruns are byte-identical.
    */
   class BarVtuWriter
@@ -25,7 +30,8 @@ namespace rc_fdem::output
     explicit BarVtuWriter(std::string directory);
 
     void
-    write(double time, const rebar::RebarPass &bars, const NodalState &state);
+    write(double time, const rebar::RebarPass *bars, const rebar::BondedBarPass *bonded,
+          const NodalState &state);
 
     const std::vector<std::pair<double, std::string>> &
     records() const
@@ -40,6 +46,12 @@ namespace rc_fdem::output
     }
 
   private:
+    void
+    add_embedded(const rebar::RebarPass &bars, const NodalState &state,
+                 std::vector<dealii::DataOutBase::Patch<1, 2>> &patches);
+    void
+    add_bonded(const rebar::BondedBarPass &bars, std::vector<dealii::DataOutBase::Patch<1, 2>> &patches);
+
     std::string                                 directory;
     std::vector<std::pair<double, std::string>> times_and_files;
   };

@@ -77,6 +77,19 @@ namespace rc_fdem
       return false;
     }
 
+    /**
+     * For a pass that integrates nodes of its own (the bonded bars): sets them at rest,
+     * half a drift back from x(n + 1), as the kinetic settling does with the solver's
+     * nodes at the same moment; returns the kinetic energy of v(n + 1/2) it took, J.
+     * Nothing by default.
+     */
+    virtual double
+    stop_own_nodes(const double dt)
+    {
+      (void)dt;
+      return 0.0;
+    }
+
     /** The effect's name in the run's cost table (summary.json "effects"). */
     virtual std::string
     effect_name() const = 0;
