@@ -36,5 +36,7 @@ half = max(1, round(0.5e-3 / dt))
 impact_mean = max(sum(impact[i:i + half]) / half for i in range(len(impact) - half + 1))
 print(f"{specimen}: impact force (weight on plate), largest sample {max(impact):.0f} kN, largest "
       f"0.5 ms mean {impact_mean:.0f} kN (measured peak {measured('peak_impact_force_kN')} kN)")
-print(f"{specimen}: broken joints {int(float(rows[-1]['broken_joints']))}, bar joints broken "
-      f"{int(float(rows[-1]['bar_joints_broken']))}")
+# embedded bars count their broken bar joints; bars on their own nodes have no joints
+bars = (f", bar joints broken {int(float(rows[-1]['bar_joints_broken']))}"
+        if "bar_joints_broken" in rows[-1] else "")
+print(f"{specimen}: broken joints {int(float(rows[-1]['broken_joints']))}{bars}")

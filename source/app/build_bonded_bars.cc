@@ -117,6 +117,31 @@ namespace rc_fdem::app
               }
           }
       }
+    // A bar node in the box of a fixed constraint (a symmetry plane, a clamped face) is
+    // held as the concrete there is: a half model cut through a bar keeps the bar whole.
+    for (unsigned int c = 0; c < model.constraints.size(); ++c)
+      {
+        const auto &held = model.constraints[c];
+        if (held.selector.kind != loading::NodeSelector::Kind::box)
+          continue;
+        for (unsigned int i = 0; i < N.n; ++i)
+          {
+            const double x = N.reference_x[i], y = N.reference_y[i];
+            const bool   inside = x >= held.selector.lower[0] && x <= held.selector.upper[0] &&
+                                y >= held.selector.lower[1] && y <= held.selector.upper[1] &&
+                                (held.selector.body < 0 ||
+                                 static_cast<int>(mesh.triangle_body[N.host_node[0][i] % mesh.n_triangles]) ==
+                                   held.selector.body);
+            if (!inside)
+              continue;
+            if (held.moves())
+              throw InputError(scene.file, "Constraint " + held.name,
+                               "its box holds a node of a bar with 'Bond model = bond-slip', and it "
+                               "moves: a bar's own nodes can be held still (a symmetry plane), not driven");
+            N.held_x.resize(N.n, 0), N.held_y.resize(N.n, 0);
+            N.held_x[i] |= held.constrain_x, N.held_y[i] |= held.constrain_y;
+          }
+      }
     pass->initialise_state();
     return pass;
   }

@@ -13,6 +13,11 @@ namespace rc_fdem::rebar
     N.x = N.reference_x, N.y = N.reference_y;
     N.vx.assign(N.n, 0.0), N.vy.assign(N.n, 0.0);
     N.bond.assign(N.n, BondStressState{});
+    N.held_x.resize(N.n, 0), N.held_y.resize(N.n, 0);
+    N.inverse_mass_x.resize(N.n), N.inverse_mass_y.resize(N.n);
+    for (unsigned int i = 0; i < N.n; ++i)
+      N.inverse_mass_x[i] = N.held_x[i] ? 0.0 : 1.0 / N.mass[i],
+      N.inverse_mass_y[i] = N.held_y[i] ? 0.0 : 1.0 / N.mass[i];
     segments.steel.assign(segments.n, SteelState{});
     kinks.plastic_angle.assign(kinks.n, 0.0);
     kinks.plastic_work.assign(kinks.n, 0.0);
@@ -57,8 +62,11 @@ namespace rc_fdem::rebar
           }
       }
 
-    // Bending at the interior nodes: M = k (theta - theta_p), |M| <= M_p, theta the turn
-    // from the segment before to the one after; forces -M d theta / dx.
+    // Bending at the interior nodes: M = k (psi - psi_p), |M| <= M_p, with the turn from the
+    // segment a before to the segment b after measured as psi = 2 tan(theta / 2) =
+    // 2 (a x b) / (|a| |b| + a . b) (theta to third order, smooth, and without the atan2
+    // that theta itself costs); forces -M d psi / dx, so that 1/2 k (psi - psi_p)^2 is the
+    // springs' energy.
     auto  &K              = kinks;
     double bending_energy = 0.0, bending_lost = 0.0;
     for (unsigned int k = 0; k < K.n; ++k)
@@ -68,22 +76,27 @@ namespace rc_fdem::rebar
         const unsigned int p = K.node_before[k], i = K.node[k], q = K.node_after[k];
         const double       ax = N.x[i] - N.x[p], ay = N.y[i] - N.y[p];
         const double       bx = N.x[q] - N.x[i], by = N.y[q] - N.y[i];
-        const double       theta = std::atan2(ax * by - ay * bx, ax * bx + ay * by);
-        double             M     = K.stiffness[k] * (theta - K.plastic_angle[k]);
+        const double       a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
+        const double       c = ax * by - ay * bx, L = std::sqrt(a2 * b2);
+        const double       D = L + ax * bx + ay * by;
+        const double       psi = 2.0 * c / D;
+        double             M   = K.stiffness[k] * (psi - K.plastic_angle[k]);
         if (std::abs(M) > K.plastic_moment[k])
           {
             const double old_angle = K.plastic_angle[k];
             const double limit     = M > 0.0 ? K.plastic_moment[k] : -K.plastic_moment[k];
-            K.plastic_angle[k]     = theta - limit / K.stiffness[k];
+            K.plastic_angle[k]     = psi - limit / K.stiffness[k];
             K.plastic_work[k] += limit * (K.plastic_angle[k] - old_angle);
             M = limit;
           }
-        const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
-        // d theta / d x_q = (-b_y, b_x) / |b|^2, d theta / d x_p = (-a_y, a_x) / |a|^2
-        const double gqx = -by / b2, gqy = bx / b2, gpx = -ay / a2, gpy = ax / a2;
-        fx[q] -= M * gqx, fy[q] -= M * gqy;
-        fx[p] -= M * gpx, fy[p] -= M * gpy;
-        fx[i] += M * (gqx + gpx), fy[i] += M * (gqy + gpy);
+        // d psi / d a and d psi / d b, times M
+        const double f   = 2.0 * M / (D * D);
+        const double ra  = L / a2, rb = L / b2;
+        const double dax = f * (by * D - c * (bx + ra * ax)), day = f * (-bx * D - c * (by + ra * ay));
+        const double dbx = f * (-ay * D - c * (ax + rb * bx)), dby = f * (ax * D - c * (ay + rb * by));
+        fx[q] -= dbx, fy[q] -= dby;
+        fx[p] += dax, fy[p] += day;
+        fx[i] -= dax - dbx, fy[i] -= day - dby;
         if (with_energy)
           {
             const double e = M / K.stiffness[k];
@@ -131,8 +144,8 @@ namespace rc_fdem::rebar
     for (unsigned int i = 0; i < N.n; ++i)
       {
         const double vx_old = N.vx[i], vy_old = N.vy[i];
-        N.vx[i] += dt * fx[i] / N.mass[i];
-        N.vy[i] += dt * fy[i] / N.mass[i];
+        N.vx[i] += dt * fx[i] * N.inverse_mass_x[i];
+        N.vy[i] += dt * fy[i] * N.inverse_mass_y[i];
         if (with_energy)
           {
             const double mx = 0.5 * (vx_old + N.vx[i]), my = 0.5 * (vy_old + N.vy[i]);

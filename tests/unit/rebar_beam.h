@@ -87,12 +87,31 @@ namespace rc_fdem::test_support
     const char *other = std::getenv("RC_FDEM_BEAM_SCENE");
     const auto  scene = app::read_scene(other ? std::string(other) : scene_file.string());
     auto m = app::build_model(scene);
-    EXPECT_NE(m.rebar, nullptr);
+    EXPECT_TRUE(m.rebar != nullptr || m.bonded_bars != nullptr);
     std::vector<ForcePass *> passes;
     ExplicitSolver solver(test_support::full_solver_parts(m, passes),
                           scene.time.safety_factor * m.critical.dt_critical, 1);
     const auto &load = m.constraints.at(2); // support, symmetry, load
-    const auto &B    = m.rebar->bar_joints;
+    // the largest strain of the bottom bars (line 0) at an open crack (embedded bars),
+    // or of their segments (bars on their own nodes)
+    const auto bottom_bar_strain = [&m]() {
+      double largest = 0.0;
+      if (m.rebar)
+        {
+          const auto &B = m.rebar->bar_joints;
+          for (unsigned int j = 0; j < B.n; ++j)
+            if (B.bar[j] == 0 && B.status[j] != rebar::BarJointStatus::bonded)
+              largest = std::max(largest, B.steel[j].strain);
+        }
+      if (m.bonded_bars)
+        {
+          const auto &S = m.bonded_bars->segments;
+          for (unsigned int k = 0; k < S.n; ++k)
+            if (S.bar[k] == 0)
+              largest = std::max(largest, S.steel[k].strain);
+        }
+      return largest;
+    };
 
     BeamResult r;
     std::vector<double> time, force, moment_load, deflection, bottom_strain;
@@ -122,10 +141,7 @@ namespace rc_fdem::test_support
                 }
           }
         // the bottom bars (line 0): largest strain at an open crack, first yield
-        double largest_bottom = 0.0;
-        for (unsigned int j = 0; j < B.n; ++j)
-          if (B.bar[j] == 0 && B.status[j] != rebar::BarJointStatus::bonded)
-            largest_bottom = std::max(largest_bottom, B.steel[j].strain);
+        const double largest_bottom = bottom_bar_strain();
         bottom_strain.push_back(largest_bottom);
         if (r.yield < 0.0 && largest_bottom >= yield_strain)
           r.yield = moment_load.back(), r.yield_deflection = deflection.back();

@@ -30,6 +30,10 @@ namespace rc_fdem::rebar
     unsigned int n = 0;
     std::vector<double> reference_x, reference_y, x, y, vx, vy; // m, m/s (v: the last half step)
     std::vector<double> mass;                                    // kg
+    // held in x or y by a fixed constraint whose box holds the node (a symmetry plane):
+    // the inverse masses are zero there, as the solver's for its held nodes
+    std::vector<unsigned char> held_x, held_y;
+    std::vector<double>        inverse_mass_x, inverse_mass_y; // 1/kg, set by initialise_state()
     std::array<std::vector<unsigned int>, 3> host_node;          // the concrete triangle's nodes
     std::array<std::vector<double>, 3>       host_weight;        // barycentric weights of the node's point
     std::vector<double> bond_area;            // bar surface the node's bond acts on, m^2
@@ -57,7 +61,7 @@ namespace rc_fdem::rebar
     std::vector<unsigned int> node_before, node, node_after, segment_before, segment_after;
     std::vector<double>       stiffness;      // E I / (mean segment length), N m / rad
     std::vector<double>       plastic_moment; // f_y d^3 / 6 per bar, N m
-    std::vector<double>       plastic_angle;  // rad (state)
+    std::vector<double>       plastic_angle;  // of psi = 2 tan(theta / 2), rad (state)
     std::vector<double>       plastic_work;   // J (state)
   };
 
