@@ -30,6 +30,7 @@ a generated rectangle as before (each square split along the same diagonal), for
 --structured-steel: only the steel bodies.
 """
 import argparse
+import re
 import math
 import os
 import sys
@@ -77,6 +78,10 @@ arguments.add_argument("--chord-crack-spacing", type=float, default=0.0,
                        help="l_cr [m] of the bottom and top bars in the adjacent-crack reduction "
                        "(default 0: the paper's h / 2 at each crossing; 0.18 was the shipped value "
                        "before session 21); the stirrups keep 0.18 m")
+arguments.add_argument("--bond-slip", action="store_true",
+                       help="every bar line on its own nodes, tied to the concrete by bond-slip "
+                       "('Bond model = bond-slip', doc/theory/bonded_bars.md; its 'Crack spacing' "
+                       "and strain probe, which are of the embedded bars, left out)")
 arguments.add_argument("--no-stirrups", action="store_true",
                        help="the beam without its stirrups: no 'Bar stirrups' line, Bars = bottom, top")
 arguments.add_argument("--shipped", action="store_true",
@@ -291,8 +296,13 @@ n_stirrups = 2 * per_side
 chord_crack_spacing = CRACK_SPACING if args.bond_zones else args.chord_crack_spacing
 chord_comment = (f"of the bottom and top bars {chord_crack_spacing:g} m" if chord_crack_spacing else
                  "of the bottom and top bars the paper's h / 2\n# (doc/validation_impact.md, \"Session 21\")")
+bar_comment = ("every bar on its own nodes with bond-slip (fib MC 2010 bond law,\n# doc/theory/bonded_bars.md)" if args.bond_slip else
+               "crack spacing of the stirrups 0.18 m (fib MC 2010,\n# doc/theory/reinforcement.md 2.5), " + chord_comment)
 bars = bar_sections(-2.41, 2.41, 0.0125, first_stirrup, n_stirrups, spacing, crack_spacing=chord_crack_spacing,
                     stirrup_crack_spacing=CRACK_SPACING, bond_zones=args.bond_zones)
+if args.bond_slip:
+    bars = re.sub(r"  set (Strain probe|Crack spacing|Pull-out zone) *= [^\n]*\n", "", bars + "\n").rstrip("\n")
+    bars = re.sub(r"(subsection Bar [a-z]+\n)", r"\1  set Bond model   = bond-slip\n", bars)
 bar_names = "bottom, top, stirrups"
 stirrups_comment = ""
 if args.no_stirrups:  # the stirrups' bar line (with its comment) left out
@@ -310,8 +320,7 @@ scene = f"""# Toronto drop-weight test {name} (Saatci & Vecchio 2009), first imp
 # E_c = 2 f_c / eps_0; G_f = 73 f_c^0.18 (fib MC 2010); c = 2 f_t; viscous damping 1.72e5 Pa s
 # on every mesh (critical in the highest mode of the 25 mm mesh's mean triangle: it damps the
 # mesh-scale ringing; doc/damping.md);
-# eps_sh, eps_u of the steels assumed; crack spacing of the stirrups 0.18 m (fib MC 2010,
-# doc/theory/reinforcement.md 2.5), {chord_comment};
+# eps_sh, eps_u of the steels assumed; {bar_comment};
 # {interlock_comment}
 {mesh_comment}{measured}set Name        = {scene_name}
 set Materials   = concrete, steel
