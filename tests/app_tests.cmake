@@ -336,6 +336,24 @@ foreach(beam ss1a ss2a ss3a no_stirrups)
   set_tests_properties(app.stability.600kg_${beam} PROPERTIES PROCESSORS 2 TIMEOUT 900)
 endforeach()
 
+# The same hard case with every bar on its own nodes (bond-slip, doc/theory/bonded_bars.md):
+# a stirrup end that pulls 12 mm through its concrete once made the bond's direction follow
+# the node (taken from the bar's own nodes) and fluttered (the energy residual past 1e-2 at
+# 11 ms); the direction is the host triangle's since. The scene is written here from the
+# embedded one.
+set(RC_BONDED_HARD_DIR ${RC_APP_WORK}/bonded_bars_hard_case_scene)
+file(READ ${RC_APP_SCENES}/hard_600kg_ss2a/scene.prm rc_scene_text)
+foreach(line bottom top stirrups)
+  string(REPLACE "subsection Bar ${line}\n" "subsection Bar ${line}\n  set Bond model   = bond-slip\n"
+         rc_scene_text "${rc_scene_text}")
+endforeach()
+string(REGEX REPLACE "  set Strain probe = [^\n]*\n" "" rc_scene_text "${rc_scene_text}")
+file(WRITE ${RC_BONDED_HARD_DIR}/scene.prm "${rc_scene_text}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RC_APP_SCENES}/hard_600kg_ss2a/scene.prm)
+rc_app_test(stability.600kg_ss2a_bonded_bars "stability;rebar" check_hard_case.cmake
+            -DSCENE=${RC_BONDED_HARD_DIR}/scene.prm -DBOUND=2e-3 -DMIN_BROKEN=150)
+set_tests_properties(app.stability.600kg_ss2a_bonded_bars PROPERTIES PROCESSORS 2 TIMEOUT 900)
+
 # ------------------------------------------------------------------ sequence: impact sequences
 # Bad 'Impact <k>' input: exit 1 naming the file, the entry and the problem.
 rc_app_refused(sequence.missing_mass sequence 1 impact_missing_mass.prm ""

@@ -88,6 +88,17 @@ namespace rc_fdem::app
                     N.host_node[a].push_back(mesh.node(el.triangle, a));
                     N.host_weight[a].push_back((1.0 - f) * el.weights_begin[a] + f * el.weights_end[a]);
                   }
+                {
+                  // D_m^-1 T: the bar's unit direction T in the host triangle's reference edges
+                  const unsigned int i0 = mesh.node(el.triangle, 0), i1 = mesh.node(el.triangle, 1),
+                                     i2 = mesh.node(el.triangle, 2);
+                  const double e1x = mesh.reference_x[i1] - mesh.reference_x[i0], e1y = mesh.reference_y[i1] - mesh.reference_y[i0];
+                  const double e2x = mesh.reference_x[i2] - mesh.reference_x[i0], e2y = mesh.reference_y[i2] - mesh.reference_y[i0];
+                  const double Tx = (embedded.end.x - embedded.start.x) / length, Ty = (embedded.end.y - embedded.start.y) / length;
+                  const double det = e1x * e2y - e2x * e1y;
+                  N.host_direction[0].push_back((e2y * Tx - e2x * Ty) / det);
+                  N.host_direction[1].push_back((-e1y * Tx + e1x * Ty) / det);
+                }
                 const double share = (k == 0 || k == n_segments) ? 0.5 * h : h;
                 N.mass.push_back(steel.density * bar.total_area() * share);
                 N.bond_area.push_back(perimeter * share);

@@ -110,12 +110,15 @@ namespace rc_fdem::rebar
     double bond_energy = 0.0, bond_lost = 0.0, slip_max = 0.0;
     for (unsigned int i = 0; i < N.n; ++i)
       {
-        const int    before = N.previous[i] >= 0 ? N.previous[i] : static_cast<int>(i);
-        const int    after  = N.next[i] >= 0 ? N.next[i] : static_cast<int>(i);
-        double       tx = N.x[after] - N.x[before], ty = N.y[after] - N.y[before];
-        const double tl = std::sqrt(tx * tx + ty * ty);
-        tx /= tl, ty /= tl;
+        // the bar's direction as the host triangle carries it, F T / |F T|: it depends on
+        // the concrete only, so the node's bond force is the gradient of its potential (a
+        // direction taken from the bar's own nodes makes the force follow the node and can
+        // flutter where the slip is large)
         const unsigned int h0 = N.host_node[0][i], h1 = N.host_node[1][i], h2 = N.host_node[2][i];
+        double             tx = N.host_direction[0][i] * (cx[h1] - cx[h0]) + N.host_direction[1][i] * (cx[h2] - cx[h0]);
+        double             ty = N.host_direction[0][i] * (cy[h1] - cy[h0]) + N.host_direction[1][i] * (cy[h2] - cy[h0]);
+        const double       tl = std::sqrt(tx * tx + ty * ty);
+        tx /= tl, ty /= tl;
         const double       w0 = N.host_weight[0][i], w1 = N.host_weight[1][i], w2 = N.host_weight[2][i];
         const double       rx = N.x[i] - (w0 * cx[h0] + w1 * cx[h1] + w2 * cx[h2]);
         const double       ry = N.y[i] - (w0 * cy[h0] + w1 * cy[h1] + w2 * cy[h2]);

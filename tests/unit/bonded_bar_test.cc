@@ -43,8 +43,9 @@ namespace
 
   /**
    * A straight bar along x with nodes at +-(k + 1/2) h, k < n_half, each tied to a
-   * concrete node of its own at the same place (node i of `state`), so that the test
-   * moves the concrete point by point.
+   * concrete triangle of its own: node i of `state` at the same place (weight 1) and two
+   * more a millimetre away along x and y (nodes n + i, 2 n + i), whose edges carry the
+   * bar's direction, so that the test moves the concrete point by point.
    */
   BondedBarPass
   straight_bar(const unsigned int n_half, const double h, NodalState &state)
@@ -55,14 +56,19 @@ namespace
     pass.bar_names = {"bar"};
     auto              &N = pass.nodes;
     const unsigned int n = 2 * n_half;
-    state.resize(n);
+    state.resize(3 * n);
+    constexpr double edge = 1e-3;
     for (unsigned int i = 0; i < n; ++i)
       {
         const double x = (static_cast<double>(i) - n_half + 0.5) * h;
         N.reference_x.push_back(x), N.reference_y.push_back(0.0);
-        state.x[i] = x, state.mass[i] = 1.0;
+        state.x[i] = x, state.x[n + i] = x + edge, state.x[2 * n + i] = x, state.y[2 * n + i] = edge;
         for (unsigned int a = 0; a < 3; ++a)
-          N.host_node[a].push_back(i), N.host_weight[a].push_back(a == 0 ? 1.0 : 0.0);
+          {
+            state.mass[a * n + i] = 1.0;
+            N.host_node[a].push_back(a * n + i), N.host_weight[a].push_back(a == 0 ? 1.0 : 0.0);
+          }
+        N.host_direction[0].push_back(1.0 / edge), N.host_direction[1].push_back(0.0);
         const double share = (i == 0 || i + 1 == n) ? 0.5 * h : h;
         N.mass.push_back(7850.0 * area * share);
         N.bond_area.push_back(M_PI * diameter * share);
@@ -176,8 +182,10 @@ TEST(BondedBar, PullOutFromACrackMatchesTheLinearBondSolution)
   const double       h      = 0.0125;
   BondedBarPass      pass   = straight_bar(n_half, h, state);
   const double       w      = 5e-5;
-  for (unsigned int i = 0; i < state.n_nodes(); ++i)
-    state.x[i] += state.x[i] < 0.0 ? -0.5 * w : 0.5 * w;
+  const unsigned int n = 2 * n_half;
+  for (unsigned int i = 0; i < n; ++i)
+    for (unsigned int a = 0; a < 3; ++a)
+      state.x[a * n + i] += pass.nodes.reference_x[i] < 0.0 ? -0.5 * w : 0.5 * w;
   NodalLoads loads;
   relax(pass, state, loads, 60000);
 
@@ -191,7 +199,7 @@ TEST(BondedBar, PullOutFromACrackMatchesTheLinearBondSolution)
   EXPECT_GT(N0, 1e4); // a real load: 16 kN here
   // the bond hands the bar's force to the concrete: the right half is pulled back by N_0
   double right = 0.0;
-  for (unsigned int i = n_half; i < state.n_nodes(); ++i)
+  for (unsigned int i = n_half; i < n; ++i)
     right += loads.fx[i];
   EXPECT_NEAR(right, -at_crack, 1e-3 * N0);
   // and the slip at the crack is the linear solution's (w/2) / cosh -> w/2 less the bar's stretch

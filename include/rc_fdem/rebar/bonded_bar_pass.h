@@ -36,6 +36,9 @@ namespace rc_fdem::rebar
     std::vector<double>        inverse_mass_x, inverse_mass_y; // 1/kg, set by initialise_state()
     std::array<std::vector<unsigned int>, 3> host_node;          // the concrete triangle's nodes
     std::array<std::vector<double>, 3>       host_weight;        // barycentric weights of the node's point
+    // D_m^-1 T of the host triangle (D_m its reference edges x_1 - x_0, x_2 - x_0, T the bar's
+    // unit direction): the bar's current direction there is F T = (x_1 - x_0, x_2 - x_0) times it
+    std::array<std::vector<double>, 2>       host_direction;
     std::vector<double> bond_area;            // bar surface the node's bond acts on, m^2
     std::vector<double> foundation_stiffness; // across the bar, N/m
     std::vector<int>    previous, next;       // neighbouring nodes on the same bar, -1: an end
