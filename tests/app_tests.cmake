@@ -33,6 +33,21 @@ function(rc_app_test name label script)
                        ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endfunction()
 
+# Writes `destination` from the scene fragment `source` with every bar line on its own nodes
+# ('Bond model = bond-slip'; the embedded bars' strain probes left out), so that a bonded
+# test scene is its embedded one and the two cannot drift apart. Rewritten when the source
+# changes.
+function(rc_write_bonded_bars_scene source destination)
+  file(READ ${source} text)
+  foreach(line bottom top stirrups)
+    string(REPLACE "subsection Bar ${line}\n" "subsection Bar ${line}\n  set Bond model   = bond-slip\n"
+           text "${text}")
+  endforeach()
+  string(REGEX REPLACE "  set Strain probe = [^\n]*\n" "" text "${text}")
+  file(WRITE ${destination} "${text}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+endfunction()
+
 # rc_app_refused(NAME LABEL STATUS SCENE ARGS REGEX [REGEX_2 [REGEX_3]]): the run
 # must be refused with exit STATUS, stderr matching every REGEX, and nothing
 # written (tests/scripts/expect_failure.cmake). SCENE: a file in
@@ -342,14 +357,7 @@ endforeach()
 # 11 ms); the direction is the host triangle's since. The scene is written here from the
 # embedded one.
 set(RC_BONDED_HARD_DIR ${RC_APP_WORK}/bonded_bars_hard_case_scene)
-file(READ ${RC_APP_SCENES}/hard_600kg_ss2a/scene.prm rc_scene_text)
-foreach(line bottom top stirrups)
-  string(REPLACE "subsection Bar ${line}\n" "subsection Bar ${line}\n  set Bond model   = bond-slip\n"
-         rc_scene_text "${rc_scene_text}")
-endforeach()
-string(REGEX REPLACE "  set Strain probe = [^\n]*\n" "" rc_scene_text "${rc_scene_text}")
-file(WRITE ${RC_BONDED_HARD_DIR}/scene.prm "${rc_scene_text}")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RC_APP_SCENES}/hard_600kg_ss2a/scene.prm)
+rc_write_bonded_bars_scene(${RC_APP_SCENES}/hard_600kg_ss2a/scene.prm ${RC_BONDED_HARD_DIR}/scene.prm)
 rc_app_test(stability.600kg_ss2a_bonded_bars "stability;rebar" check_hard_case.cmake
             -DSCENE=${RC_BONDED_HARD_DIR}/scene.prm -DBOUND=2e-3 -DMIN_BROKEN=150)
 set_tests_properties(app.stability.600kg_ss2a_bonded_bars PROPERTIES PROCESSORS 2 TIMEOUT 900)
@@ -464,33 +472,19 @@ set_tests_properties(app.restart.sequence_stop PROPERTIES TIMEOUT 400)
 # state of their own: a restart continues them bit for bit, on 1 and 2 threads, and the
 # kinetic settling sets them at rest with the concrete.
 set(RC_BONDED_SCENE_DIR ${RC_APP_WORK}/bonded_bars_scene)
-file(READ ${RC_APP_SCENES}/impact_sequence/beam.prm rc_beam_text)
-foreach(line bottom top stirrups)
-  string(REPLACE "subsection Bar ${line}\n" "subsection Bar ${line}\n  set Bond model   = bond-slip\n"
-         rc_beam_text "${rc_beam_text}")
-endforeach()
-string(REGEX REPLACE "  set Strain probe = [^\n]*\n" "" rc_beam_text "${rc_beam_text}")
-file(WRITE ${RC_BONDED_SCENE_DIR}/bonded_beam.prm "${rc_beam_text}")
+rc_write_bonded_bars_scene(${RC_APP_SCENES}/impact_sequence/beam.prm ${RC_BONDED_SCENE_DIR}/bonded_beam.prm)
 file(READ ${RC_APP_SCENES}/impact_sequence/kinetic_settling.prm rc_scene_text)
 string(REPLACE "include beam.prm" "include bonded_beam.prm" rc_scene_text "${rc_scene_text}")
 string(REPLACE "set Name = kinetic_settling" "set Name = bonded_bars" rc_scene_text "${rc_scene_text}")
 file(WRITE ${RC_BONDED_SCENE_DIR}/scene.prm "${rc_scene_text}")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${RC_APP_SCENES}/impact_sequence/beam.prm ${RC_APP_SCENES}/impact_sequence/kinetic_settling.prm)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RC_APP_SCENES}/impact_sequence/kinetic_settling.prm)
 rc_app_test(restart.bonded_bars "restart;sequence;rebar" check_restart.cmake
             -DSCENE=${RC_BONDED_SCENE_DIR}/scene.prm
             -DMODE=stop "-DTHREADS=1|2" "-DSTOP_AFTER=settling:1|impact:2")
 # and the fragmenting beam of determinism.rebar with its bars on their own nodes: the same
 # output on 1 and 2 threads (this beam is large enough to run on both)
 set(RC_BONDED_DETERMINISM_DIR ${RC_APP_WORK}/bonded_bars_determinism_scene)
-file(READ ${RC_APP_SCENES}/rebar_determinism/scene.prm rc_scene_text)
-foreach(line bottom top stirrups)
-  string(REPLACE "subsection Bar ${line}\n" "subsection Bar ${line}\n  set Bond model   = bond-slip\n"
-         rc_scene_text "${rc_scene_text}")
-endforeach()
-string(REGEX REPLACE "  set Strain probe = [^\n]*\n" "" rc_scene_text "${rc_scene_text}")
-file(WRITE ${RC_BONDED_DETERMINISM_DIR}/scene.prm "${rc_scene_text}")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RC_APP_SCENES}/rebar_determinism/scene.prm)
+rc_write_bonded_bars_scene(${RC_APP_SCENES}/rebar_determinism/scene.prm ${RC_BONDED_DETERMINISM_DIR}/scene.prm)
 rc_app_test(determinism.bonded_bars "determinism;rebar" check_determinism.cmake
             -DSCENE_DIR=${RC_BONDED_DETERMINISM_DIR} "-DTHREAD_COUNTS=1|2")
 set_tests_properties(app.restart.bonded_bars app.determinism.bonded_bars PROPERTIES PROCESSORS 2)
