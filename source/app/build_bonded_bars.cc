@@ -103,8 +103,6 @@ namespace rc_fdem::app
                 N.mass.push_back(steel.density * bar.total_area() * share);
                 N.bond_area.push_back(perimeter * share);
                 N.foundation_stiffness.push_back(foundation * share);
-                N.previous.push_back(k == 0 ? -1 : static_cast<int>(N.n - 1));
-                N.next.push_back(k == n_segments ? -1 : static_cast<int>(N.n + 1));
                 N.bond_law.push_back(bond_law);
                 ++N.n;
               }
@@ -130,6 +128,7 @@ namespace rc_fdem::app
       }
     // A bar node in the box of a fixed constraint (a symmetry plane, a clamped face) is
     // held as the concrete there is: a half model cut through a bar keeps the bar whole.
+    N.held_x.assign(N.n, 0), N.held_y.assign(N.n, 0);
     for (unsigned int c = 0; c < model.constraints.size(); ++c)
       {
         const auto &held = model.constraints[c];
@@ -149,7 +148,6 @@ namespace rc_fdem::app
               throw InputError(scene.file, "Constraint " + held.name,
                                "its box holds a node of a bar with 'Bond model = bond-slip', and it "
                                "moves: a bar's own nodes can be held still (a symmetry plane), not driven");
-            N.held_x.resize(N.n, 0), N.held_y.resize(N.n, 0);
             N.held_x[i] |= held.constrain_x, N.held_y[i] |= held.constrain_y;
           }
       }

@@ -73,8 +73,6 @@ namespace
         N.mass.push_back(7850.0 * area * share);
         N.bond_area.push_back(M_PI * diameter * share);
         N.foundation_stiffness.push_back(2e9 * share);
-        N.previous.push_back(i == 0 ? -1 : static_cast<int>(i) - 1);
-        N.next.push_back(i + 1 == n ? -1 : static_cast<int>(i) + 1);
         N.bond_law.push_back(0);
         ++N.n;
       }

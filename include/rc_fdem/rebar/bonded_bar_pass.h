@@ -41,7 +41,6 @@ namespace rc_fdem::rebar
     std::array<std::vector<double>, 2>       host_direction;
     std::vector<double> bond_area;            // bar surface the node's bond acts on, m^2
     std::vector<double> foundation_stiffness; // across the bar, N/m
-    std::vector<int>    previous, next;       // neighbouring nodes on the same bar, -1: an end
     std::vector<unsigned int>   bond_law;
     std::vector<BondStressState> bond;
   };
